@@ -1,0 +1,117 @@
+#include "app/config_file.h"
+
+#include <fstream>
+#include <functional>
+#include <variant>
+#include <vector>
+
+namespace dockring {
+
+namespace {
+
+using FieldRef = std::variant<int*, double*, bool*>;
+struct Field {
+  const char* section;
+  const char* key;
+  FieldRef ref;
+};
+
+// The one table of config keys; the README's option list mirrors it.
+std::vector<Field> fieldsOf(DetectorOptions& o) {
+  return {
+      {"edges", "blur_kernel", &o.edges.blurKernel},
+      {"edges", "blur_sigma", &o.edges.blurSigma},
+      {"edges", "canny_low", &o.edges.cannyLow},
+      {"edges", "canny_high", &o.edges.cannyHigh},
+      {"arcs", "min_length", &o.arcs.minLength},
+      {"arcs", "straight_tolerance", &o.arcs.straightTolerance},
+      {"arcs", "corner_ratio", &o.arcs.cornerRatio},
+      {"arcs", "end_normal_pixels", &o.arcs.endNormalPixels},
+      {"grouping", "position_tolerance", &o.grouping.positionTolerance},
+      {"grouping", "tangent_tolerance", &o.grouping.tangentTolerance},
+      {"grouping", "tangent_slope", &o.grouping.tangentSlope},
+      {"grouping", "chord_samples", &o.grouping.chordSamples},
+      {"grouping", "centre_tolerance", &o.grouping.centreTolerance},
+      {"grouping", "centre_tolerance_relative", &o.grouping.centreToleranceRelative},
+      {"grouping", "max_pairs", &o.grouping.maxPairs},
+      {"grouping", "max_triplets", &o.grouping.maxTriplets},
+      {"fit", "min_semi_axis", &o.fit.minSemiAxis},
+      {"fit", "min_axis_ratio", &o.fit.minAxisRatio},
+      {"fit", "max_semi_axis_per_diagonal", &o.fit.maxSemiAxisPerDiagonal},
+      {"validation", "inlier_distance", &o.validation.inlierDistance},
+      {"validation", "min_arc_score", &o.validation.minArcScore},
+      {"validation", "support_radius", &o.validation.supportRadius},
+      {"validation", "support_cosine", &o.validation.supportCosine},
+      {"validation", "min_inside_share", &o.validation.minInsideShare},
+      {"selection", "min_support_all", &o.selection.minSupportAll},
+      {"selection", "min_support_ring", &o.selection.minSupportRing},
+      {"selection", "same_ellipse_iou", &o.selection.sameEllipseIoU},
+      {"selection", "ring_quality_margin", &o.selection.ringQualityMargin},
+      {"selection", "max_ellipses", &o.selection.maxEllipses},
+  };
+}
+
+std::string assign(const nlohmann::json& v, const std::string& name, FieldRef ref) {
+  if (auto* i = std::get_if<int*>(&ref)) {
+    if (!v.is_number_integer()) return name + ": expected an integer, got " + v.dump();
+    **i = v.get<int>();
+  } else if (auto* d = std::get_if<double*>(&ref)) {
+    if (!v.is_number()) return name + ": expected a number, got " + v.dump();
+    **d = v.get<double>();
+  } else if (auto* b = std::get_if<bool*>(&ref)) {
+    if (!v.is_boolean()) return name + ": expected true or false, got " + v.dump();
+    **b = v.get<bool>();
+  }
+  return "";
+}
+
+}  // namespace
+
+nlohmann::json optionsToJson(const DetectorOptions& options) {
+  DetectorOptions copy = options;
+  nlohmann::json out = nlohmann::json::object();
+  for (const Field& f : fieldsOf(copy)) {
+    std::visit([&](auto* p) { out[f.section][f.key] = *p; }, f.ref);
+  }
+  return out;
+}
+
+std::string applyConfig(const nlohmann::json& config, DetectorOptions* options) {
+  if (!config.is_object()) return "the config must be a JSON object of sections";
+  DetectorOptions result = *options;
+  const std::vector<Field> fields = fieldsOf(result);
+  for (const auto& [section, keys] : config.items()) {
+    const bool known = std::any_of(fields.begin(), fields.end(),
+                                   [&](const Field& f) { return section == f.section; });
+    if (!known) return "unknown section '" + section + "'";
+    if (!keys.is_object()) return "section '" + section + "' must be an object";
+    for (const auto& [key, value] : keys.items()) {
+      const std::string name = section + "." + key;
+      auto it = std::find_if(fields.begin(), fields.end(), [&](const Field& f) {
+        return section == f.section && key == f.key;
+      });
+      if (it == fields.end()) return "unknown key '" + name + "'";
+      const std::string problem = assign(value, name, it->ref);
+      if (!problem.empty()) return problem;
+    }
+  }
+  const std::string problem = result.Check();
+  if (!problem.empty()) return problem;
+  *options = result;
+  return "";
+}
+
+std::string loadConfigFile(const std::string& path, DetectorOptions* options) {
+  std::ifstream in(path);
+  if (!in) return path + ": cannot open the config file";
+  nlohmann::json config;
+  try {
+    in >> config;
+  } catch (const nlohmann::json::exception& e) {
+    return path + ": not valid JSON (" + std::string(e.what()) + ")";
+  }
+  const std::string problem = applyConfig(config, options);
+  return problem.empty() ? "" : path + ": " + problem;
+}
+
+}  // namespace dockring

@@ -1,0 +1,70 @@
+#include "app/detect_command.h"
+
+#include <filesystem>
+#include <ostream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/config_file.h"
+#include "app/detection_json.h"
+#include "detector/detector.h"
+
+namespace dockring {
+
+cv::Mat readImage(const std::string& path, std::string* error) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    *error = "no such file";
+    return {};
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    *error = "is a directory, not an image";
+    return {};
+  }
+  cv::Mat image;
+  try {
+    image = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception& e) {
+    *error = "cannot decode the image (" + e.msg + ")";
+    return {};
+  }
+  if (image.empty()) {
+    *error = "cannot decode the image (unknown format, truncated or too large)";
+    return {};
+  }
+  if (static_cast<long long>(image.rows) * image.cols > kMaxImagePixels) {
+    *error = "image too large (" + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+             ", the limit is " + std::to_string(kMaxImagePixels) + " pixels)";
+    return {};
+  }
+  return image;
+}
+
+int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
+  DetectorOptions options;
+  if (!args.config.empty()) {
+    const std::string problem = loadConfigFile(args.config, &options);
+    if (!problem.empty()) {
+      err << "dockring detect: " << problem << "\n";
+      return 2;
+    }
+  }
+  EllipseDetector detector(options);
+  const DetectMode mode = args.all ? DetectMode::All : DetectMode::Ring;
+  int failures = 0;
+  for (const std::string& path : args.images) {
+    std::string error;
+    const cv::Mat image = readImage(path, &error);
+    if (image.empty()) {
+      out << nlohmann::ordered_json{{"image", path}, {"error", error}}.dump() << "\n";
+      ++failures;
+      continue;
+    }
+    const Detection d = detector.detect(image, mode);
+    out << detectionToJson(path, image.cols, image.rows, d).dump() << "\n";
+  }
+  out.flush();
+  return failures > 0 ? 1 : 0;
+}
+
+}  // namespace dockring

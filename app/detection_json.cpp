@@ -1,0 +1,45 @@
+#include "app/detection_json.h"
+
+#include <cmath>
+
+namespace dockring {
+
+namespace {
+// Thousandths are below the detector's precision and keep the lines short.
+double rounded(double v) { return std::round(v * 1000.0) / 1000.0; }
+}  // namespace
+
+nlohmann::ordered_json ellipseToJson(const DetectedEllipse& d) {
+  const Ellipse e = canonicalEllipse(d.ellipse);
+  double degrees = e.angleRad * 180.0 / M_PI;
+  if (rounded(degrees) >= 180.0) degrees = 0.0;
+  return {{"x", rounded(e.x)},
+          {"y", rounded(e.y)},
+          {"a", rounded(e.a)},
+          {"b", rounded(e.b)},
+          {"angle", rounded(degrees)},
+          {"score", rounded(d.quality)},
+          {"arc_score", rounded(d.arcScore)},
+          {"support", rounded(d.support)},
+          {"polarity", d.polarity == Polarity::DarkInside ? "dark_inside" : "bright_inside"}};
+}
+
+nlohmann::ordered_json detectionToJson(const std::string& image, int width, int height,
+                               const Detection& detection) {
+  nlohmann::ordered_json ellipses = nlohmann::ordered_json::array();
+  for (const auto& e : detection.ellipses) ellipses.push_back(ellipseToJson(e));
+  const StageTimes& ms = detection.ms;
+  return {{"image", image},
+          {"width", width},
+          {"height", height},
+          {"ellipses", ellipses},
+          {"ms",
+           {{"edges", rounded(ms.edges)},
+            {"arcs", rounded(ms.arcs)},
+            {"grouping", rounded(ms.grouping)},
+            {"fit", rounded(ms.fit)},
+            {"validate", rounded(ms.validate)},
+            {"total", rounded(ms.total)}}}};
+}
+
+}  // namespace dockring

@@ -1,0 +1,19 @@
+// The JSON line of one detection, as `dockring detect` prints it.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "detector/detector.h"
+
+namespace dockring {
+
+// {"x","y","a","b","angle" (degrees, [0, 180)),"score","arc_score","support","polarity"}.
+nlohmann::ordered_json ellipseToJson(const DetectedEllipse& e);
+
+// {"image","width","height","ellipses":[...],"ms":{...}}.
+nlohmann::ordered_json detectionToJson(const std::string& image, int width, int height,
+                               const Detection& detection);
+
+}  // namespace dockring

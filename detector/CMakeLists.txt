@@ -1,0 +1,13 @@
+# The pure detector: OpenCV core/imgproc and Eigen only; no I/O, no threads.
+add_library(dockring_detector
+  arcs.cpp
+  detector.cpp
+  edges.cpp
+  ellipse_fit.cpp
+  ellipse_geometry.cpp
+  grouping.cpp
+  selection.cpp
+  validation.cpp
+)
+target_include_directories(dockring_detector PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dockring_detector PUBLIC opencv_core opencv_imgproc Eigen3::Eigen)

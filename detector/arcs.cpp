@@ -1,0 +1,184 @@
+#include "detector/arcs.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dockring {
+
+std::string ArcOptions::Check() const {
+  if (minLength < 3) return "arcs.min_length must be >= 3";
+  if (!(straightTolerance >= 0)) return "arcs.straight_tolerance must be >= 0";
+  if (!(cornerRatio >= 0 && cornerRatio < 1)) return "arcs.corner_ratio must be in [0, 1)";
+  if (endNormalPixels < 1) return "arcs.end_normal_pixels must be >= 1";
+  return "";
+}
+
+double signedSagitta(const std::vector<cv::Point>& points, int begin, int end, int* farthest) {
+  const cv::Point l = points[begin], r = points[end - 1];
+  const double cx = r.x - l.x, cy = r.y - l.y;
+  const double len = std::hypot(cx, cy);
+  double best = 0.0;
+  int bestIndex = begin;
+  for (int i = begin; i < end; ++i) {
+    const double cross = cx * (points[i].y - l.y) - cy * (points[i].x - l.x);
+    if (std::abs(cross) > std::abs(best)) {
+      best = cross;
+      bestIndex = i;
+    }
+  }
+  if (farthest) *farthest = bestIndex;
+  return len > 0 ? best / len : 0.0;
+}
+
+void classifyArc(int gradQuadrant, double sagittaSign, ArcQuadrant* quadrant,
+                 Polarity* polarity) {
+  // Bottom quarters (I, II) are convex (+), top quarters (III, IV) concave (-).
+  const bool convex = sagittaSign > 0;
+  const bool darkExpectsConvex = gradQuadrant <= 1;
+  if (convex == darkExpectsConvex) {
+    *quadrant = static_cast<ArcQuadrant>(gradQuadrant);
+    *polarity = Polarity::DarkInside;
+  } else {
+    *quadrant = static_cast<ArcQuadrant>((gradQuadrant + 2) % 4);
+    *polarity = Polarity::BrightInside;
+  }
+}
+
+namespace {
+
+void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* labels) {
+  labels->create(edges.edges.size(), CV_8UC1);
+  for (int y = 0; y < edges.edges.rows; ++y) {
+    const uchar* e = edges.edges.ptr<uchar>(y);
+    const short* dx = edges.dx.ptr<short>(y);
+    const short* dy = edges.dy.ptr<short>(y);
+    uchar* out = labels->ptr<uchar>(y);
+    for (int x = 0; x < edges.edges.cols; ++x) {
+      out[x] = e[x] ? static_cast<uchar>(gradientQuadrant(dx[x], dy[x]) + 1) : 0;
+    }
+  }
+}
+
+// Collects the 8-connected pixels of label `label` around `seed`, clearing them in `labels`.
+void collectComponent(cv::Mat* labels, cv::Point seed, uchar label, std::vector<cv::Point>* stack,
+                      std::vector<cv::Point>* component) {
+  component->clear();
+  stack->clear();
+  stack->push_back(seed);
+  labels->at<uchar>(seed) = 0;
+  const int w = labels->cols, h = labels->rows;
+  while (!stack->empty()) {
+    const cv::Point p = stack->back();
+    stack->pop_back();
+    component->push_back(p);
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int y = p.y + dy;
+      if (y < 0 || y >= h) continue;
+      uchar* row = labels->ptr<uchar>(y);
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = p.x + dx;
+        if (x < 0 || x >= w || row[x] != label) continue;
+        row[x] = 0;
+        stack->push_back({x, y});
+      }
+    }
+  }
+}
+
+Eigen::Vector2d endNormal(const EdgeMap& edges, const std::vector<cv::Point>& pts, int from,
+                          int to, Polarity polarity) {
+  Eigen::Vector2d g(0, 0);
+  for (int i = from; i < to; ++i) {
+    g.x() += edges.dx.at<short>(pts[i]);
+    g.y() += edges.dy.at<short>(pts[i]);
+  }
+  const double n = g.norm();
+  return n > 0 ? Eigen::Vector2d(g * (static_cast<int>(polarity) / n)) : g;
+}
+
+Eigen::Vector2d toVec(cv::Point p) { return {double(p.x), double(p.y)}; }
+
+// Appends points[begin, end) of the component as one arc, if it is long and curved enough.
+void emitArc(const EdgeMap& edges, const ArcOptions& options, int gradQuadrant,
+             const std::vector<cv::Point>& comp, int begin, int end, double sagitta,
+             ArcSet* out) {
+  Arc arc;
+  classifyArc(gradQuadrant, sagitta, &arc.quadrant, &arc.polarity);
+  if (arc.polarity == Polarity::BrightInside && !options.keepBrightInside) return;
+  arc.begin = static_cast<int>(out->points.size());
+  out->points.insert(out->points.end(), comp.begin() + begin, comp.begin() + end);
+  arc.end = static_cast<int>(out->points.size());
+  arc.minX = arc.maxX = comp[begin].x;
+  arc.minY = arc.maxY = comp[begin].y;
+  for (int i = begin; i < end; ++i) {
+    arc.minX = std::min(arc.minX, comp[i].x);
+    arc.maxX = std::max(arc.maxX, comp[i].x);
+    arc.minY = std::min(arc.minY, comp[i].y);
+    arc.maxY = std::max(arc.maxY, comp[i].y);
+  }
+  arc.left = toVec(comp[begin]);
+  arc.right = toVec(comp[end - 1]);
+  arc.mid = toVec(comp[(begin + end) / 2]);
+  const int k = std::min(options.endNormalPixels, (end - begin + 1) / 2);
+  arc.normalLeft = endNormal(edges, comp, begin, begin + k, arc.polarity);
+  arc.normalRight = endNormal(edges, comp, end - k, end, arc.polarity);
+  arc.sagitta = std::abs(sagitta);
+  out->arcs.push_back(arc);
+}
+
+// Splits one ordered component at corners and emits its curved pieces.
+void splitAndEmit(const EdgeMap& edges, const ArcOptions& options, int gradQuadrant,
+                  ArcSet* out) {
+  const std::vector<cv::Point>& comp = out->component;
+  auto& ranges = out->ranges;
+  ranges.clear();
+  ranges.push_back({0, static_cast<int>(comp.size())});
+  while (!ranges.empty()) {
+    const auto [begin, end] = ranges.back();
+    ranges.pop_back();
+    if (end - begin < options.minLength) continue;
+    int m = begin;
+    const double s = signedSagitta(comp, begin, end, &m);
+    if (std::abs(s) < options.straightTolerance) continue;
+    if (m > begin + 1 && m < end - 2) {
+      const double sl = std::abs(signedSagitta(comp, begin, m + 1, nullptr));
+      const double sr = std::abs(signedSagitta(comp, m, end, nullptr));
+      if (std::min(sl, sr) < options.cornerRatio * std::abs(s)) {
+        ranges.push_back({begin, m + 1});
+        ranges.push_back({m + 1, end});
+        continue;
+      }
+    }
+    emitArc(edges, options, gradQuadrant, comp, begin, end, s, out);
+  }
+}
+
+}  // namespace
+
+void extractArcs(const EdgeMap& edges, const ArcOptions& options, ArcSet* out) {
+  out->points.clear();
+  out->arcs.clear();
+  labelGradientQuadrants(edges, &out->labels);
+  cv::Mat& labels = out->labels;
+  for (int y = 0; y < labels.rows; ++y) {
+    for (int x = 0; x < labels.cols; ++x) {
+      const uchar label = labels.ptr<uchar>(y)[x];
+      if (label == 0 || label == 255) continue;
+      collectComponent(&labels, {x, y}, label, &out->stack, &out->component);
+      if (static_cast<int>(out->component.size()) < options.minLength) continue;
+      const int q = label - 1;
+      // Along a quarter arc the tangent keeps one diagonal direction, so the arc is monotone in
+      // this key: x - y where the gradient is (+,+) or (-,-), x + y otherwise.
+      const bool falling = (q == 0 || q == 2);
+      std::sort(out->component.begin(), out->component.end(),
+                [falling](const cv::Point& p1, const cv::Point& p2) {
+                  const int k1 = falling ? p1.x - p1.y : p1.x + p1.y;
+                  const int k2 = falling ? p2.x - p2.y : p2.x + p2.y;
+                  return k1 != k2 ? k1 < k2 : p1.x < p2.x;
+                });
+      splitAndEmit(edges, options, q, out);
+    }
+  }
+}
+
+}  // namespace dockring

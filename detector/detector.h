@@ -1,0 +1,71 @@
+// The docking-ring detector end to end: edges -> arcs -> grouping -> fit -> validation ->
+// selection. Pure computation: no I/O, no threads; one instance per thread, its buffers reused
+// from frame to frame.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "detector/arcs.h"
+#include "detector/edges.h"
+#include "detector/ellipse_fit.h"
+#include "detector/grouping.h"
+#include "detector/selection.h"
+#include "detector/validation.h"
+
+namespace dockring {
+
+enum class DetectMode {
+  Ring,  // the docking ring: at most one dark-inside ellipse
+  All,   // every ellipse of either polarity, best first
+};
+
+struct DetectorOptions {
+  EdgeOptions edges;
+  ArcOptions arcs;
+  GroupingOptions grouping;
+  FitOptions fit;
+  ValidationOptions validation;
+  SelectionOptions selection;
+
+  // The first problem of any stage's options, or an empty string.
+  std::string Check() const;
+};
+
+// Wall time of each stage, milliseconds (the rows of the paper's Table 1).
+struct StageTimes {
+  double edges = 0, arcs = 0, grouping = 0, fit = 0, validate = 0, total = 0;
+};
+
+struct Detection {
+  std::vector<DetectedEllipse> ellipses;  // best first; at most one in ring mode
+  StageTimes ms;
+};
+
+class EllipseDetector {
+ public:
+  explicit EllipseDetector(const DetectorOptions& options = {});
+
+  // Detects in an 8-bit gray, BGR or BGRA image; images smaller than 8x8 give no ellipse.
+  Detection detect(const cv::Mat& image, DetectMode mode);
+
+  // The intermediate results of the last detect(), for drawing and tests.
+  const EdgeMap& edges() const { return edges_; }
+  const ArcSet& arcs() const { return arcs_; }
+  const DetectorOptions& options() const { return options_; }
+
+ private:
+  void evaluateTriplets(StageTimes* ms);
+
+  DetectorOptions options_;
+  EdgeMap edges_;
+  ArcSet arcs_;
+  GroupingScratch groupingScratch_;
+  std::vector<ArcTriplet> triplets_;
+  std::vector<std::pair<int, int>> ranges_;
+  std::vector<DetectedEllipse> candidates_;
+};
+
+}  // namespace dockring

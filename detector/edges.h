@@ -1,0 +1,37 @@
+// Stage 1: Canny edges with the Sobel derivatives kept for every pixel.
+#pragma once
+
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace dockring {
+
+struct EdgeOptions {
+  // Gaussian pre-smoothing kernel size (odd, >= 3), or 0 for none. Suppresses sensor noise and
+  // JPEG blocking that would otherwise break arcs into short pieces.
+  int blurKernel = 5;
+  // Gaussian sigma of the pre-smoothing; 0 lets OpenCV derive it from the kernel size.
+  double blurSigma = 1.0;
+  // Canny hysteresis thresholds on the L2 magnitude of the 3x3 Sobel derivatives
+  // (a step of 1 grey level gives magnitude 4).
+  double cannyLow = 40.0;
+  double cannyHigh = 90.0;
+
+  // Returns an empty string when the options are valid, else what is wrong.
+  std::string Check() const;
+};
+
+// The edge map and the derivatives it was made from; buffers are reused between frames.
+struct EdgeMap {
+  cv::Mat gray;   // CV_8UC1 smoothed input
+  cv::Mat dx;     // CV_16SC1 Sobel d/dx
+  cv::Mat dy;     // CV_16SC1 Sobel d/dy
+  cv::Mat edges;  // CV_8UC1, 255 on edge pixels
+};
+
+// Converts `image` (8-bit gray, BGR or BGRA) to gray, smooths it, computes Sobel derivatives and
+// Canny edges from exactly those derivatives, all into `out`.
+void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out);
+
+}  // namespace dockring

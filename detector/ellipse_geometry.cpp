@@ -1,0 +1,145 @@
+#include "detector/ellipse_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dockring {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+double polygonArea(const std::vector<Eigen::Vector2d>& p) {
+  double twice = 0.0;
+  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
+    twice += p[j].x() * p[i].y() - p[i].x() * p[j].y();
+  }
+  return 0.5 * twice;
+}
+
+// Keeps the part of `poly` on the left of the directed edge a->b.
+std::vector<Eigen::Vector2d> clipByEdge(const std::vector<Eigen::Vector2d>& poly,
+                                        const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(poly.size() + 2);
+  const Eigen::Vector2d d = b - a;
+  auto side = [&](const Eigen::Vector2d& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); };
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d& cur = poly[i];
+    const Eigen::Vector2d& nxt = poly[(i + 1) % poly.size()];
+    const double sc = side(cur), sn = side(nxt);
+    if (sc >= 0) out.push_back(cur);
+    if ((sc >= 0) != (sn >= 0)) out.push_back(cur + (nxt - cur) * (sc / (sc - sn)));
+  }
+  return out;
+}
+}  // namespace
+
+Ellipse canonicalEllipse(const Ellipse& e) {
+  Ellipse c = e;
+  if (c.b > c.a) {
+    std::swap(c.a, c.b);
+    c.angleRad += kPi / 2;
+  }
+  c.angleRad = std::fmod(c.angleRad, kPi);
+  if (c.angleRad < 0) c.angleRad += kPi;
+  if (c.angleRad >= kPi) c.angleRad = 0.0;
+  return c;
+}
+
+Eigen::Vector2d ellipsePoint(const Ellipse& e, double t) {
+  const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
+  const double u = e.a * std::cos(t), v = e.b * std::sin(t);
+  return {e.x + u * ca - v * sa, e.y + u * sa + v * ca};
+}
+
+Eigen::Vector2d ellipseNormal(const Ellipse& e, double t) {
+  const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
+  // Gradient of (u/a)^2 + (v/b)^2 in the ellipse frame, rotated back to the image.
+  const double nu = std::cos(t) / e.a, nv = std::sin(t) / e.b;
+  Eigen::Vector2d n(nu * ca - nv * sa, nu * sa + nv * ca);
+  return n.normalized();
+}
+
+double ellipsePerimeter(const Ellipse& e) {
+  const double h = std::pow(e.a - e.b, 2) / std::pow(e.a + e.b, 2);
+  return kPi * (e.a + e.b) * (1.0 + 3.0 * h / (10.0 + std::sqrt(4.0 - 3.0 * h)));
+}
+
+Conic ellipseToConic(const Ellipse& e) {
+  const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
+  const double ia2 = 1.0 / (e.a * e.a), ib2 = 1.0 / (e.b * e.b);
+  // u = ca (x-x0) + sa (y-y0), v = -sa (x-x0) + ca (y-y0);  u^2/a^2 + v^2/b^2 - 1 = 0.
+  const double A = ca * ca * ia2 + sa * sa * ib2;
+  const double B = 2.0 * ca * sa * (ia2 - ib2);
+  const double C = sa * sa * ia2 + ca * ca * ib2;
+  Conic k;
+  k << A, B, C, -2.0 * A * e.x - B * e.y, -2.0 * C * e.y - B * e.x,
+      A * e.x * e.x + B * e.x * e.y + C * e.y * e.y - 1.0;
+  return k;
+}
+
+bool conicToEllipse(const Conic& k, Ellipse* out) {
+  const double A = k[0], B = k[1], C = k[2], D = k[3], E = k[4], F = k[5];
+  const double det = 4.0 * A * C - B * B;
+  const double scale = std::max({std::abs(A), std::abs(B), std::abs(C)});
+  if (!(scale > 0) || !(det > 1e-12 * scale * scale)) return false;
+  const double x0 = (B * E - 2.0 * C * D) / det;
+  const double y0 = (B * D - 2.0 * A * E) / det;
+  // Value at the centre: the gradient vanishes there, so only the linear half of D, E remains.
+  const double f0 = F + 0.5 * (D * x0 + E * y0);
+  const double theta = 0.5 * std::atan2(B, A - C);
+  const double ct = std::cos(theta), st = std::sin(theta);
+  const double lambdaAlong = A * ct * ct + B * ct * st + C * st * st;
+  const double lambdaAcross = A + C - lambdaAlong;
+  const double sAlong = -f0 / lambdaAlong, sAcross = -f0 / lambdaAcross;
+  if (!(sAlong > 0) || !(sAcross > 0) || !std::isfinite(sAlong) || !std::isfinite(sAcross)) {
+    return false;
+  }
+  Ellipse e{x0, y0, std::sqrt(sAlong), std::sqrt(sAcross), theta};
+  *out = canonicalEllipse(e);
+  return true;
+}
+
+double rayDistance(const Ellipse& e, const Eigen::Vector2d& p) {
+  const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
+  const double dx = p.x() - e.x, dy = p.y() - e.y;
+  const double u = ca * dx + sa * dy, v = -sa * dx + ca * dy;
+  const double r = std::hypot(u, v);
+  const double k = std::hypot(u / e.a, v / e.b);
+  if (k <= 0.0) return std::min(e.a, e.b);  // p is the centre: the nearest ray hit is at b
+  return r / k - r;
+}
+
+std::vector<Eigen::Vector2d> ellipsePolygon(const Ellipse& e, int n) {
+  std::vector<Eigen::Vector2d> poly(n);
+  for (int i = 0; i < n; ++i) poly[i] = ellipsePoint(e, 2.0 * kPi * i / n);
+  return poly;
+}
+
+double convexIntersectionArea(const std::vector<Eigen::Vector2d>& p,
+                              const std::vector<Eigen::Vector2d>& q) {
+  std::vector<Eigen::Vector2d> clipped = p;
+  const bool ccw = polygonArea(q) > 0;
+  for (size_t i = 0; i < q.size() && !clipped.empty(); ++i) {
+    const Eigen::Vector2d& a = q[i];
+    const Eigen::Vector2d& b = q[(i + 1) % q.size()];
+    clipped = ccw ? clipByEdge(clipped, a, b) : clipByEdge(clipped, b, a);
+  }
+  return clipped.size() < 3 ? 0.0 : std::abs(polygonArea(clipped));
+}
+
+double ellipseIoU(const Ellipse& e1, const Ellipse& e2, int vertices) {
+  const double area1 = kPi * e1.a * e1.b, area2 = kPi * e2.a * e2.b;
+  if (!(area1 > 0) || !(area2 > 0)) return 0.0;
+  // Quick reject: centres further apart than the sum of the major semi-axes.
+  if (std::hypot(e1.x - e2.x, e1.y - e2.y) >= std::max(e1.a, e1.b) + std::max(e2.a, e2.b)) {
+    return 0.0;
+  }
+  const auto p1 = ellipsePolygon(e1, vertices), p2 = ellipsePolygon(e2, vertices);
+  // Inscribed polygons lose the same fraction of area; undo it to first order.
+  const double shrink = std::sin(2.0 * kPi / vertices) * vertices / (2.0 * kPi);
+  const double inter = std::min(convexIntersectionArea(p1, p2) / shrink, std::min(area1, area2));
+  return inter / (area1 + area2 - inter);
+}
+
+}  // namespace dockring

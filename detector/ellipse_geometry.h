@@ -1,0 +1,61 @@
+// Plain ellipse values and the geometry the detector and its scorers share.
+//
+// Convention (the same as cv::RotatedRect / cv::ellipse): image coordinates, x right, y down,
+// pixel centres at integer coordinates. `a` is the semi-axis along `angleRad` (measured from +x
+// toward +y), `b` the other one. A point of the ellipse is
+//   x = x0 + a cos(t) cos(angle) - b sin(t) sin(angle)
+//   y = y0 + a cos(t) sin(angle) + b sin(t) cos(angle).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace dockring {
+
+struct Ellipse {
+  double x = 0.0;         // centre, pixels
+  double y = 0.0;         // centre, pixels
+  double a = 0.0;         // semi-axis along angleRad, pixels
+  double b = 0.0;         // the other semi-axis, pixels
+  double angleRad = 0.0;  // direction of `a`, radians from +x toward +y
+};
+
+// The general conic A x^2 + B xy + C y^2 + D x + E y + F = 0, coefficients in that order.
+using Conic = Eigen::Matrix<double, 6, 1>;
+
+// Returns the same ellipse with a >= b and the angle in [0, pi).
+Ellipse canonicalEllipse(const Ellipse& e);
+
+// Point of the ellipse at parameter t (radians), as in the convention above.
+Eigen::Vector2d ellipsePoint(const Ellipse& e, double t);
+
+// Outward unit normal of the ellipse at parameter t.
+Eigen::Vector2d ellipseNormal(const Ellipse& e, double t);
+
+// Ramanujan's second approximation of the perimeter (relative error below 1e-9 for b/a > 0.1).
+double ellipsePerimeter(const Ellipse& e);
+
+// Conic coefficients of the ellipse, scaled so that F0 (the value at the centre) is -1.
+Conic ellipseToConic(const Ellipse& e);
+
+// Centre, axes and angle of a conic; false when it is not a real, non-degenerate ellipse.
+bool conicToEllipse(const Conic& conic, Ellipse* out);
+
+// Signed distance from point p to the ellipse along the ray from the centre through p
+// (the paper's eq. 10): positive inside, negative outside.
+double rayDistance(const Ellipse& e, const Eigen::Vector2d& p);
+
+// Convex polygon of n vertices inscribed in the ellipse, counter-clockwise in a y-up frame.
+std::vector<Eigen::Vector2d> ellipsePolygon(const Ellipse& e, int n);
+
+// Area of the intersection of two convex polygons (Sutherland-Hodgman clipping, then shoelace).
+double convexIntersectionArea(const std::vector<Eigen::Vector2d>& p,
+                              const std::vector<Eigen::Vector2d>& q);
+
+// Intersection over union of the two ellipse regions. Each ellipse is replaced by an inscribed
+// polygon of `vertices` vertices whose area is rescaled to the exact one, so the relative error
+// is about (2 pi / vertices)^2 / 6: below 1e-5 at the default, enough to decide IoU >= 0.8.
+double ellipseIoU(const Ellipse& e1, const Ellipse& e2, int vertices = 1024);
+
+}  // namespace dockring

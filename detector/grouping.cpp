@@ -1,0 +1,210 @@
+#include "detector/grouping.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dockring {
+
+std::string GroupingOptions::Check() const {
+  if (!(positionTolerance >= 0)) return "grouping.position_tolerance must be >= 0";
+  if (!(tangentTolerance >= 0)) return "grouping.tangent_tolerance must be >= 0";
+  if (!(tangentSlope >= 0)) return "grouping.tangent_slope must be >= 0";
+  if (chordSamples < 3) return "grouping.chord_samples must be >= 3";
+  if (!(centreTolerance > 0)) return "grouping.centre_tolerance must be > 0";
+  if (!(centreToleranceRelative >= 0)) return "grouping.centre_tolerance_relative must be >= 0";
+  if (maxPairs < 1) return "grouping.max_pairs must be >= 1";
+  if (maxTriplets < 1) return "grouping.max_triplets must be >= 1";
+  return "";
+}
+
+bool positionConstraint(const Arc& first, const Arc& second, double tol) {
+  switch (first.quadrant) {
+    case ArcQuadrant::I:  // bottom-right, then bottom-left: first lies to the right
+      return first.minX >= second.maxX - tol;
+    case ArcQuadrant::II:  // bottom-left, then top-left: first lies below
+      return first.minY >= second.maxY - tol;
+    case ArcQuadrant::III:  // top-left, then top-right: second lies to the right
+      return second.minX >= first.maxX - tol;
+    case ArcQuadrant::IV:  // top-right, then bottom-right: second lies below
+      return second.minY >= first.maxY - tol;
+  }
+  return false;
+}
+
+namespace {
+
+// True when `p` lies on the inner side of the tangent at `point` with outward `normal`.
+bool insideTangent(const Eigen::Vector2d& point, const Eigen::Vector2d& normal,
+                   const Eigen::Vector2d& p, double tol, double slope) {
+  const Eigen::Vector2d d = p - point;
+  return d.dot(normal) <= tol + slope * d.norm();
+}
+
+bool arcInsideTangents(const Arc& tangents, const Arc& other, double tol, double slope) {
+  for (const Eigen::Vector2d* p : {&other.left, &other.mid, &other.right}) {
+    if (!insideTangent(tangents.left, tangents.normalLeft, *p, tol, slope)) return false;
+    if (!insideTangent(tangents.right, tangents.normalRight, *p, tol, slope)) return false;
+  }
+  return true;
+}
+
+// Where the line through `a` with direction `d` crosses the (ordered) arc, by bisection on the
+// side of the line; false when both ends of the arc lie on one side.
+bool crossArc(const std::vector<cv::Point>& pts, const Arc& arc, const Eigen::Vector2d& a,
+              const Eigen::Vector2d& d, Eigen::Vector2d* hit) {
+  auto side = [&](int i) { return d.x() * (pts[i].y - a.y()) - d.y() * (pts[i].x - a.x()); };
+  int lo = arc.begin, hi = arc.end - 1;
+  double slo = side(lo), shi = side(hi);
+  if ((slo > 0) == (shi > 0)) return false;
+  while (hi - lo > 1) {
+    const int m = (lo + hi) / 2;
+    const double sm = side(m);
+    if ((sm > 0) == (slo > 0)) {
+      lo = m;
+      slo = sm;
+    } else {
+      hi = m;
+      shi = sm;
+    }
+  }
+  const double t = slo / (slo - shi);
+  *hit = Eigen::Vector2d(pts[lo].x + t * (pts[hi].x - pts[lo].x),
+                         pts[lo].y + t * (pts[hi].y - pts[lo].y));
+  return true;
+}
+
+// Line through the midpoints of chords from `from` to `to` parallel to `d` (point and direction).
+bool midpointLine(const std::vector<cv::Point>& pts, const Arc& from, const Arc& to,
+                  const Eigen::Vector2d& d, int samples, std::vector<Eigen::Vector2d>* mids,
+                  Eigen::Vector2d* point, Eigen::Vector2d* dir) {
+  mids->clear();
+  const int n = from.size();
+  for (int k = 0; k < samples; ++k) {
+    const cv::Point p = pts[from.begin + (n - 1) * k / (samples - 1)];
+    const Eigen::Vector2d a(p.x, p.y);
+    Eigen::Vector2d hit;
+    if (crossArc(pts, to, a, d, &hit)) mids->push_back(0.5 * (a + hit));
+  }
+  if (mids->size() < 3) return false;
+  Eigen::Vector2d mean(0, 0);
+  for (const auto& m : *mids) mean += m;
+  mean /= double(mids->size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& m : *mids) cov += (m - mean) * (m - mean).transpose();
+  // Principal direction of a 2x2 symmetric matrix in closed form.
+  const double angle = 0.5 * std::atan2(2.0 * cov(0, 1), cov(0, 0) - cov(1, 1));
+  if (cov.trace() < 1.0) return false;  // midpoints bunched: no direction
+  *point = mean;
+  *dir = Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  return true;
+}
+
+const Eigen::Vector2d& farEnd(const Arc& arc, const Eigen::Vector2d& from) {
+  return (arc.left - from).squaredNorm() > (arc.right - from).squaredNorm() ? arc.left
+                                                                            : arc.right;
+}
+
+}  // namespace
+
+bool tangentConstraint(const Arc& first, const Arc& second, double tol, double slope) {
+  return arcInsideTangents(first, second, tol, slope) &&
+         arcInsideTangents(second, first, tol, slope);
+}
+
+bool pairCentre(const ArcSet& arcs, const Arc& first, const Arc& second, int samples,
+                Eigen::Vector2d* centre) {
+  std::vector<Eigen::Vector2d> mids;
+  mids.reserve(samples);
+  Eigen::Vector2d p1, d1, p2, d2;
+  const Eigen::Vector2d dirA = second.mid - farEnd(first, second.mid);
+  const Eigen::Vector2d dirB = first.mid - farEnd(second, first.mid);
+  if (!midpointLine(arcs.points, first, second, dirA, samples, &mids, &p1, &d1)) return false;
+  if (!midpointLine(arcs.points, second, first, dirB, samples, &mids, &p2, &d2)) return false;
+  // p1 + s d1 = p2 + t d2.
+  const double det = d1.x() * (-d2.y()) - d1.y() * (-d2.x());
+  if (std::abs(det) < 0.05) return false;  // lines within 3 degrees of parallel
+  const Eigen::Vector2d r = p2 - p1;
+  const double s = (r.x() * (-d2.y()) - r.y() * (-d2.x())) / det;
+  *centre = p1 + s * d1;
+  return true;
+}
+
+namespace {
+
+void collectPairs(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch* s) {
+  int budget = o.maxPairs;
+  for (int q = 0; q < 4; ++q) {
+    s->pairs[q].clear();
+    for (int i : s->byQuadrant[q]) {
+      for (int j : s->byQuadrant[(q + 1) % 4]) {
+        if (budget <= 0) return;
+        const Arc &a = arcs.arcs[i], &b = arcs.arcs[j];
+        if (a.polarity != b.polarity) continue;
+        if (!positionConstraint(a, b, o.positionTolerance)) continue;
+        if (!tangentConstraint(a, b, o.tangentTolerance, o.tangentSlope)) continue;
+        ArcPair pair{i, j, {}};
+        --budget;
+        if (pairCentre(arcs, a, b, o.chordSamples, &pair.centre)) s->pairs[q].push_back(pair);
+      }
+    }
+  }
+}
+
+double halfExtent(const ArcSet& arcs, const int (&ids)[3]) {
+  int minX = arcs.arcs[ids[0]].minX, maxX = arcs.arcs[ids[0]].maxX;
+  int minY = arcs.arcs[ids[0]].minY, maxY = arcs.arcs[ids[0]].maxY;
+  for (int id : ids) {
+    minX = std::min(minX, arcs.arcs[id].minX);
+    maxX = std::max(maxX, arcs.arcs[id].maxX);
+    minY = std::min(minY, arcs.arcs[id].minY);
+    maxY = std::max(maxY, arcs.arcs[id].maxY);
+  }
+  return 0.5 * std::max(maxX - minX, maxY - minY);
+}
+
+}  // namespace
+
+void findTriplets(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch* s,
+                  std::vector<ArcTriplet>* triplets) {
+  triplets->clear();
+  for (auto& list : s->byQuadrant) list.clear();
+  for (int i = 0; i < static_cast<int>(arcs.arcs.size()); ++i) {
+    s->byQuadrant[static_cast<int>(arcs.arcs[i].quadrant)].push_back(i);
+  }
+  for (auto& list : s->byQuadrant) {
+    std::stable_sort(list.begin(), list.end(),
+                     [&](int i, int j) { return arcs.arcs[i].size() > arcs.arcs[j].size(); });
+  }
+  collectPairs(arcs, o, s);
+  // A triplet (q, q+1, q+2) joins a pair of pairs[q] and one of pairs[q+1] on their shared arc.
+  // Pairs sorted by their first arc, so the partners of a shared arc form one run.
+  for (auto& list : s->sorted) list.clear();
+  for (int q = 0; q < 4; ++q) {
+    s->sorted[q] = s->pairs[q];
+    std::stable_sort(s->sorted[q].begin(), s->sorted[q].end(),
+                     [](const ArcPair& x, const ArcPair& y) { return x.first < y.first; });
+  }
+  for (int q = 0; q < 4; ++q) {
+    const std::vector<ArcPair>& next = s->sorted[(q + 1) % 4];
+    for (const ArcPair& p1 : s->pairs[q]) {
+      auto run = std::equal_range(
+          next.begin(), next.end(), ArcPair{p1.second, -1, {}},
+          [](const ArcPair& x, const ArcPair& y) { return x.first < y.first; });
+      for (auto it = run.first; it != run.second; ++it) {
+        const ArcPair& p2 = *it;
+        ArcTriplet t;
+        t.arcs[0] = p1.first;
+        t.arcs[1] = p1.second;
+        t.arcs[2] = p2.second;
+        const double tol =
+            std::max(o.centreTolerance, o.centreToleranceRelative * halfExtent(arcs, t.arcs));
+        if ((p1.centre - p2.centre).norm() > tol) continue;
+        t.centre = 0.5 * (p1.centre + p2.centre);
+        triplets->push_back(t);
+        if (static_cast<int>(triplets->size()) >= o.maxTriplets) return;
+      }
+    }
+  }
+}
+
+}  // namespace dockring

@@ -1,0 +1,77 @@
+// Stage 3: arcs of adjacent quarters into pairs, pairs into triplets (the paper's eqs. 4-6 and
+// its parallel-chord centre, fig. 4). Conventions as in arcs.h: quarters I..IV are bottom-right,
+// bottom-left, top-left, top-right, so a pair (q, q+1 mod 4) walks once around the ellipse.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "detector/arcs.h"
+
+namespace dockring {
+
+struct GroupingOptions {
+  // Slack of the position constraint (eq. 5), pixels: neighbouring quarters meet at one point.
+  double positionTolerance = 3.0;
+  // Slack of the tangent constraint (eq. 6): a point may lie this far outside a tangent line,
+  // plus tangentSlope times its distance from the tangent point (end normals are noisy).
+  double tangentTolerance = 2.0;
+  double tangentSlope = 0.12;
+  // Chords drawn per direction for the parallel-chord centre.
+  int chordSamples = 12;
+  // Two pair centres of a triplet must agree within max(centreTolerance,
+  // centreToleranceRelative x the triplet's half extent), pixels.
+  double centreTolerance = 3.0;
+  double centreToleranceRelative = 0.08;
+  // Bounds that keep clutter from making grouping combinatorial; longest arcs are tried first.
+  int maxPairs = 4000;
+  int maxTriplets = 600;
+
+  std::string Check() const;
+};
+
+// A pair of arcs of quarters (q, q+1) that passed eqs. 4-6, with its estimated centre.
+struct ArcPair {
+  int first = -1;   // arc of quarter q
+  int second = -1;  // arc of quarter q+1
+  Eigen::Vector2d centre;
+};
+
+// Three arcs of quarters (q, q+1, q+2) whose two pair centres agree.
+struct ArcTriplet {
+  int arcs[3] = {-1, -1, -1};
+  Eigen::Vector2d centre;
+};
+
+// Eq. 4: true when `second` is the quarter after `first`.
+inline bool quadrantsAdjacent(ArcQuadrant first, ArcQuadrant second) {
+  return (static_cast<int>(first) + 1) % 4 == static_cast<int>(second);
+}
+
+// Eq. 5: the arcs lie in the order of their quarters (first before second).
+bool positionConstraint(const Arc& first, const Arc& second, double tolerance);
+
+// Eq. 6: each arc lies on the inner side of the tangent lines at the other arc's ends.
+bool tangentConstraint(const Arc& first, const Arc& second, double tolerance, double slope);
+
+// Ellipse centre from two arcs of one ellipse: midpoints of chords parallel to P^end_i P^M_j lie
+// on a line through the centre, and so do those of a second direction; their intersection.
+bool pairCentre(const ArcSet& arcs, const Arc& first, const Arc& second, int samples,
+                Eigen::Vector2d* centre);
+
+// Scratch buffers of findTriplets, reused between frames.
+struct GroupingScratch {
+  std::vector<int> byQuadrant[4];
+  std::vector<ArcPair> pairs[4];   // pairs[q]: first of quarter q, longest arcs first
+  std::vector<ArcPair> sorted[4];  // the same, ordered by first arc
+  std::vector<Eigen::Vector2d> midpoints;
+};
+
+// All triplets of `arcs` whose arcs share a polarity, passing the pair constraints and the
+// centre test, longest arcs first and at most options.maxTriplets.
+void findTriplets(const ArcSet& arcs, const GroupingOptions& options, GroupingScratch* scratch,
+                  std::vector<ArcTriplet>* triplets);
+
+}  // namespace dockring

@@ -1,0 +1,68 @@
+#include "detector/selection.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dockring {
+
+std::string SelectionOptions::Check() const {
+  if (!(minSupportAll >= 0 && minSupportAll <= 1)) {
+    return "selection.min_support_all must be in [0, 1]";
+  }
+  if (!(minSupportRing >= 0 && minSupportRing <= 1)) {
+    return "selection.min_support_ring must be in [0, 1]";
+  }
+  if (!(sameEllipseIoU > 0 && sameEllipseIoU <= 1)) {
+    return "selection.same_ellipse_iou must be in (0, 1]";
+  }
+  if (!(ringQualityMargin >= 0 && ringQualityMargin <= 1)) {
+    return "selection.ring_quality_margin must be in [0, 1]";
+  }
+  if (maxEllipses < 1) return "selection.max_ellipses must be >= 1";
+  return "";
+}
+
+bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou) {
+  const double d = std::hypot(e1.x - e2.x, e1.y - e2.y);
+  if (d > std::min(e1.a, e2.a)) return false;
+  if (std::max(e1.a, e2.a) > 2.0 * std::min(e1.a, e2.a)) return false;
+  return ellipseIoU(e1, e2, 64) >= iou;
+}
+
+void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>* candidates) {
+  auto& c = *candidates;
+  std::stable_sort(c.begin(), c.end(), [](const DetectedEllipse& x, const DetectedEllipse& y) {
+    return x.quality > y.quality;
+  });
+  size_t kept = 0;
+  for (size_t i = 0; i < c.size() && static_cast<int>(kept) < options.maxEllipses; ++i) {
+    bool duplicate = false;
+    for (size_t k = 0; k < kept && !duplicate; ++k) {
+      duplicate = sameEllipse(c[k].ellipse, c[i].ellipse, options.sameEllipseIoU);
+    }
+    if (!duplicate) c[kept++] = c[i];
+  }
+  c.resize(kept);
+}
+
+int chooseRing(const std::vector<DetectedEllipse>& candidates, const SelectionOptions& options) {
+  double bestQuality = -1.0;
+  for (const auto& c : candidates) {
+    if (c.polarity == Polarity::DarkInside && c.support >= options.minSupportRing) {
+      bestQuality = std::max(bestQuality, c.quality);
+    }
+  }
+  int chosen = -1;
+  for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
+    const auto& c = candidates[i];
+    if (c.polarity != Polarity::DarkInside || c.support < options.minSupportRing) continue;
+    if (c.quality < bestQuality - options.ringQualityMargin) continue;
+    if (chosen < 0 || c.ellipse.a * c.ellipse.b > candidates[chosen].ellipse.a *
+                                                      candidates[chosen].ellipse.b) {
+      chosen = i;
+    }
+  }
+  return chosen;
+}
+
+}  // namespace dockring

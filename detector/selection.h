@@ -1,0 +1,51 @@
+// Stage 6: uniqueness (the paper's last step) and the choice of the docking ring.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "detector/arcs.h"
+#include "detector/ellipse_geometry.h"
+
+namespace dockring {
+
+struct SelectionOptions {
+  // All-ellipses mode keeps candidates whose perimeter support is at least this.
+  double minSupportAll = 0.4;
+  // Ring mode needs more: it answers with one ellipse or none, and none beats a wrong one.
+  double minSupportRing = 0.55;
+  // Two candidates are the same ellipse when their regions overlap by at least this IoU.
+  double sameEllipseIoU = 0.7;
+  // Ring ranking: candidates within this quality of the best are ranked by size instead, since
+  // the docking ring's inner boundary is the largest dark-inside ellipse around it.
+  double ringQualityMargin = 0.15;
+  // At most this many ellipses are reported in all-ellipses mode.
+  int maxEllipses = 64;
+
+  std::string Check() const;
+};
+
+// A validated ellipse and the evidence for it.
+struct DetectedEllipse {
+  Ellipse ellipse;
+  Polarity polarity = Polarity::DarkInside;
+  double arcScore = 0.0;  // eq. 12 over the grouped arcs
+  double support = 0.0;   // share of the perimeter backed by edge pixels
+  double quality = 0.0;   // arcScore x support: the ranking and the reported score
+  std::array<int, 4> arcs = {-1, -1, -1, -1};  // indices into the frame's ArcSet
+  int arcCount = 0;
+};
+
+// True when the two ellipses overlap by at least `iou` (a quick centre test first).
+bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou);
+
+// Sorts by quality, best first, and drops every candidate that is the same ellipse as a better
+// one; at most maxEllipses remain.
+void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>* candidates);
+
+// Index of the docking ring among distinct candidates, or -1: dark inside, support at least
+// minSupportRing; of those within ringQualityMargin of the best quality, the largest.
+int chooseRing(const std::vector<DetectedEllipse>& candidates, const SelectionOptions& options);
+
+}  // namespace dockring

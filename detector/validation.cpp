@@ -1,0 +1,77 @@
+#include "detector/validation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dockring {
+
+std::string ValidationOptions::Check() const {
+  if (!(inlierDistance > 0)) return "validation.inlier_distance must be > 0";
+  if (!(minArcScore >= 0 && minArcScore <= 1)) return "validation.min_arc_score must be in [0, 1]";
+  if (supportRadius < 0 || supportRadius > 3) return "validation.support_radius must be in [0, 3]";
+  if (!(supportCosine >= -1 && supportCosine <= 1)) {
+    return "validation.support_cosine must be in [-1, 1]";
+  }
+  if (!(minInsideShare > 0 && minInsideShare <= 1)) {
+    return "validation.min_inside_share must be in (0, 1]";
+  }
+  return "";
+}
+
+double arcScore(const std::vector<cv::Point>& points,
+                const std::vector<std::pair<int, int>>& ranges, const Ellipse& e,
+                double inlierDistance) {
+  int total = 0, inliers = 0;
+  for (const auto& [b, end] : ranges) {
+    for (int i = b; i < end; ++i) {
+      ++total;
+      if (std::abs(rayDistance(e, Eigen::Vector2d(points[i].x, points[i].y))) < inlierDistance) {
+        ++inliers;
+      }
+    }
+  }
+  return total > 0 ? double(inliers) / total : 0.0;
+}
+
+PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                                  const ValidationOptions& o) {
+  const int samples = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
+  const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
+  const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
+  const double sign = static_cast<int>(polarity);
+  int inside = 0, hits = 0;
+  for (int k = 0; k < samples; ++k) {
+    const double t = 2.0 * M_PI * k / samples;
+    const double ct = std::cos(t), st = std::sin(t);
+    const double px = e.x + e.a * ct * ca - e.b * st * sa;
+    const double py = e.y + e.a * ct * sa + e.b * st * ca;
+    const int ix = static_cast<int>(std::lround(px)), iy = static_cast<int>(std::lround(py));
+    if (ix < r || iy < r || ix >= w - r || iy >= h - r) continue;
+    ++inside;
+    const double nu = ct / e.a, nv = st / e.b;
+    const double nx = nu * ca - nv * sa, ny = nu * sa + nv * ca;
+    const double nlen = std::hypot(nx, ny);
+    bool hit = false;
+    for (int dy = -r; dy <= r && !hit; ++dy) {
+      const uchar* er = edges.edges.ptr<uchar>(iy + dy);
+      const short* gx = edges.dx.ptr<short>(iy + dy);
+      const short* gy = edges.dy.ptr<short>(iy + dy);
+      for (int dx = -r; dx <= r; ++dx) {
+        const int x = ix + dx;
+        if (!er[x]) continue;
+        const double dot = sign * (gx[x] * nx + gy[x] * ny);
+        if (dot >= o.supportCosine * std::hypot(double(gx[x]), double(gy[x])) * nlen) {
+          hit = true;
+          break;
+        }
+      }
+    }
+    hits += hit;
+  }
+  PerimeterSupport s;
+  s.insideShare = double(inside) / samples;
+  s.support = inside > 0 ? double(hits) / inside : 0.0;
+  return s;
+}
+
+}  // namespace dockring

@@ -1,0 +1,47 @@
+// Stage 5: is a fitted ellipse real? The paper's arc score (eqs. 10-12) and, because three arcs
+// almost always fit the ellipse fitted through them, a second test against the edge map: the
+// share of the whole perimeter where an edge pixel with a matching gradient lies.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "detector/arcs.h"
+#include "detector/edges.h"
+#include "detector/ellipse_geometry.h"
+
+namespace dockring {
+
+struct ValidationOptions {
+  // T_d: an arc point is an inlier when its ray distance to the ellipse is below this (pixels).
+  double inlierDistance = 2.0;
+  // T_s: candidates need an arc score (share of inliers) above this.
+  double minArcScore = 0.8;
+  // Perimeter support: an edge pixel within this many pixels of the sampled perimeter point...
+  int supportRadius = 1;
+  // ... whose gradient lies within acos(supportCosine) of the ellipse normal (polarity-signed).
+  double supportCosine = 0.7;
+  // Ellipses with less than this share of their perimeter inside the image are rejected.
+  double minInsideShare = 0.5;
+
+  std::string Check() const;
+};
+
+// Eq. 12: share of the points of the given arcs whose |ray distance| (eq. 10) is below T_d.
+double arcScore(const std::vector<cv::Point>& points,
+                const std::vector<std::pair<int, int>>& ranges, const Ellipse& e,
+                double inlierDistance);
+
+struct PerimeterSupport {
+  double support = 0.0;      // share of in-image perimeter samples backed by an edge pixel
+  double insideShare = 0.0;  // share of perimeter samples inside the image
+};
+
+// Samples the perimeter about once per pixel and looks for backing edge pixels.
+PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                                  const ValidationOptions& options);
+
+}  // namespace dockring

@@ -1,0 +1,2 @@
+include(Catch)
+add_subdirectory(detector)
