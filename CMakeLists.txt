@@ -24,6 +24,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(detector)
+add_subdirectory(eval)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 if(DOCKRING_BUILD_TESTS)

@@ -48,6 +48,8 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"selection", "same_ellipse_iou", &o.selection.sameEllipseIoU},
       {"selection", "ring_quality_margin", &o.selection.ringQualityMargin},
       {"selection", "max_ellipses", &o.selection.maxEllipses},
+      {"refinement", "enabled", &o.refinement.enabled},
+      {"refinement", "iterations", &o.refinement.iterations},
   };
 }
 

@@ -4,10 +4,12 @@
 #include <ostream>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "app/config_file.h"
 #include "app/detection_json.h"
 #include "detector/detector.h"
+#include "ui/overlay.h"
 
 namespace dockring {
 
@@ -40,6 +42,28 @@ cv::Mat readImage(const std::string& path, std::string* error) {
   return image;
 }
 
+namespace {
+
+// Writes the image with every arc and the detections drawn; false when it cannot be written.
+bool writeAnnotated(const std::string& dir, const std::string& imagePath, const cv::Mat& gray,
+                    const Detection& d, const ArcSet& arcs) {
+  cv::Mat frame;
+  cv::cvtColor(gray, frame, cv::COLOR_GRAY2BGR);
+  OverlayLayers layers;
+  layers.allArcs = true;
+  layers.hud = false;
+  drawOverlay(d, arcs, layers, {}, &frame);
+  const std::string out =
+      (std::filesystem::path(dir) / std::filesystem::path(imagePath).stem()).string() + ".png";
+  try {
+    return cv::imwrite(out, frame);
+  } catch (const cv::Exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
 int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
   DetectorOptions options;
   if (!args.config.empty()) {
@@ -62,6 +86,10 @@ int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
     }
     const Detection d = detector.detect(image, mode);
     out << detectionToJson(path, image.cols, image.rows, d).dump() << "\n";
+    if (!args.drawDir.empty() && !writeAnnotated(args.drawDir, path, image, d, detector.arcs())) {
+      err << "dockring detect: cannot write an annotated image into " << args.drawDir << "\n";
+      ++failures;
+    }
   }
   out.flush();
   return failures > 0 ? 1 : 0;

@@ -39,6 +39,7 @@ nlohmann::ordered_json detectionToJson(const std::string& image, int width, int 
             {"grouping", rounded(ms.grouping)},
             {"fit", rounded(ms.fit)},
             {"validate", rounded(ms.validate)},
+            {"refine", rounded(ms.refine)},
             {"total", rounded(ms.total)}}}};
 }
 

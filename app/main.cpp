@@ -10,6 +10,7 @@
 #include "app/demo_scene.h"
 #include "app/detect_command.h"
 #include "app/detection_json.h"
+#include "app/eval_command.h"
 
 namespace {
 
@@ -53,6 +54,8 @@ int main(int argc, char** argv) {
   auto* detect = app.add_subcommand("detect", "Detect the docking ring (or all ellipses) in images");
   detect->add_flag("--all", detectArgs.all, "Report every ellipse of either polarity, best first");
   detect->add_option("--config", detectArgs.config, "JSON file of detector options");
+  detect->add_option("--draw", detectArgs.drawDir, "Folder for annotated PNGs (all arcs drawn)")
+      ->check(CLI::ExistingDirectory);
   detect->add_flag("--print-config", printConfig, "Print every option with its value and exit");
   detect->add_option("images", detectArgs.images, "Image files");
 
@@ -60,7 +63,19 @@ int main(int argc, char** argv) {
   auto* demo = app.add_subcommand("demo", "Detect the ring in a drawn scene (the default)");
   demo->add_option("--out", demoOut, "Annotated PNG to write");
 
+  dockring::EvalArgs evalArgs;
+  auto* eval = app.add_subcommand("eval", "Score detections against truth");
+  eval->add_option("--truth", evalArgs.truth, "truth.jsonl (synth sequence or docking_lab)");
+  eval->add_option("--dataset", evalArgs.dataset, "prasad | prasad_plus | tableware");
+  eval->add_option("dir", evalArgs.datasetDir, "The data set's folder (with --dataset)");
+  eval->add_option("--detections", evalArgs.detections, "JSON lines from detect or run")
+      ->required();
+  eval->add_option("--plot", evalArgs.plot, "PNG: found rate by ring size, centre error by frame");
+  eval->add_flag("--json", evalArgs.json, "Print the metrics as one JSON object");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*eval) return dockring::runEval(evalArgs, std::cout, std::cerr);
 
   if (*detect) {
     if (printConfig) {

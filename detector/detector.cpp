@@ -15,7 +15,8 @@ double msSince(Clock::time_point t0) {
 
 std::string DetectorOptions::Check() const {
   for (const std::string& problem : {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(),
-                                     validation.Check(), selection.Check()}) {
+                                     validation.Check(), selection.Check(),
+                                     refinement.Check()}) {
     if (!problem.empty()) return problem;
   }
   return "";
@@ -61,6 +62,12 @@ Detection EllipseDetector::detect(const cv::Mat& image, DetectMode mode) {
     }
   }
   result.ms.validate += msSince(t);
+
+  t = Clock::now();
+  for (auto& e : result.ellipses) {
+    refineEllipse(edges_, options_.validation, options_.refinement, &refinePoints_, &e);
+  }
+  result.ms.refine = msSince(t);
   result.ms.total = msSince(start);
   return result;
 }

@@ -12,6 +12,7 @@
 #include "detector/edges.h"
 #include "detector/ellipse_fit.h"
 #include "detector/grouping.h"
+#include "detector/refinement.h"
 #include "detector/selection.h"
 #include "detector/validation.h"
 
@@ -29,6 +30,7 @@ struct DetectorOptions {
   FitOptions fit;
   ValidationOptions validation;
   SelectionOptions selection;
+  RefinementOptions refinement;
 
   // The first problem of any stage's options, or an empty string.
   std::string Check() const;
@@ -36,7 +38,7 @@ struct DetectorOptions {
 
 // Wall time of each stage, milliseconds (the rows of the paper's Table 1).
 struct StageTimes {
-  double edges = 0, arcs = 0, grouping = 0, fit = 0, validate = 0, total = 0;
+  double edges = 0, arcs = 0, grouping = 0, fit = 0, validate = 0, refine = 0, total = 0;
 };
 
 struct Detection {
@@ -66,6 +68,7 @@ class EllipseDetector {
   std::vector<ArcTriplet> triplets_;
   std::vector<std::pair<int, int>> ranges_;
   std::vector<DetectedEllipse> candidates_;
+  std::vector<Eigen::Vector2d> refinePoints_;
 };
 
 }  // namespace dockring

@@ -1,0 +1,40 @@
+// After selection: refits each reported ellipse to every edge pixel backing its whole perimeter,
+// each moved to its sub-pixel position along the gradient. Triplet fits see three quarters at
+// integer positions; this sees all four at sub-pixel ones, which is what pose estimation needs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "detector/edges.h"
+#include "detector/selection.h"
+#include "detector/validation.h"
+
+namespace dockring {
+
+struct RefinementOptions {
+  // Turn the refit off to report the triplet fit as it is.
+  bool enabled = true;
+  // Rounds of gather-and-refit.
+  int iterations = 2;
+
+  std::string Check() const;
+};
+
+// Sub-pixel position of edge pixel (x, y): the parabola through the gradient magnitudes at the
+// pixel and one step either side along the gradient.
+Eigen::Vector2d subpixelEdge(const EdgeMap& edges, int x, int y);
+
+// Edge pixels backing the perimeter of `e` (as perimeterSupport counts them), at sub-pixel
+// positions, appended to `points`.
+void gatherSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                   const ValidationOptions& validation, std::vector<Eigen::Vector2d>* points);
+
+// Refits `d` in place; keeps the old fit when the new one has less perimeter support.
+void refineEllipse(const EdgeMap& edges, const ValidationOptions& validation,
+                   const RefinementOptions& options, std::vector<Eigen::Vector2d>* scratch,
+                   DetectedEllipse* d);
+
+}  // namespace dockring

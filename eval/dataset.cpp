@@ -1,0 +1,104 @@
+#include "eval/dataset.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace dockring {
+
+namespace fs = std::filesystem;
+
+bool parseDatasetKind(const std::string& name, DatasetKind* kind) {
+  if (name == "prasad") *kind = DatasetKind::Prasad;
+  else if (name == "prasad_plus") *kind = DatasetKind::PrasadPlus;
+  else if (name == "tableware") *kind = DatasetKind::Tableware;
+  else return false;
+  return true;
+}
+
+bool readGroundTruthText(const std::string& path, bool radians, std::vector<Ellipse>* out) {
+  std::ifstream in(path);
+  int n = 0;
+  if (!(in >> n) || n < 0 || n > 100000) return false;
+  out->clear();
+  for (int i = 0; i < n; ++i) {
+    Ellipse e;
+    double angle = 0;
+    if (!(in >> e.x >> e.y >> e.a >> e.b >> angle)) return false;
+    e.angleRad = radians ? angle : angle * M_PI / 180.0;
+    out->push_back(canonicalEllipse(e));
+  }
+  return true;
+}
+
+std::vector<DatasetImage> loadDataset(DatasetKind kind, const std::string& dir,
+                                      std::string* error) {
+  const bool prasad = kind == DatasetKind::Prasad;
+  const fs::path images = fs::path(dir) / (prasad ? "Images" : "images");
+  const fs::path truths = fs::path(dir) / (prasad ? "gt_txt" : "gt");
+  std::error_code ec;
+  if (!fs::is_directory(images, ec) || !fs::is_directory(truths, ec)) {
+    *error = dir + ": not a data set folder (expected " + images.filename().string() + "/ and " +
+             truths.filename().string() + "/)";
+    return {};
+  }
+  std::vector<DatasetImage> set;
+  for (const auto& entry : fs::directory_iterator(images, ec)) {
+    const fs::path p = entry.path();
+    const fs::path gt = prasad ? truths / ("gt_" + p.filename().string() + ".txt")
+                               : truths / (p.filename().string() + ".gt.txt");
+    if (!fs::exists(gt, ec)) continue;
+    DatasetImage image{p.string(), {}};
+    if (!readGroundTruthText(gt.string(), prasad, &image.truth)) {
+      *error = gt.string() + ": malformed ground truth";
+      return {};
+    }
+    set.push_back(std::move(image));
+  }
+  std::sort(set.begin(), set.end(), [](const DatasetImage& a, const DatasetImage& b) {
+    return a.imagePath < b.imagePath;
+  });
+  if (set.empty()) *error = dir + ": no images with ground truth";
+  return set;
+}
+
+std::vector<TruthRecord> readTruthJsonl(const std::string& path, std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path + ": cannot open";
+    return {};
+  }
+  std::vector<TruthRecord> records;
+  std::string line;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = path + ":" + std::to_string(lineNo) + ": ";
+    try {
+      const auto j = nlohmann::json::parse(line);
+      TruthRecord r;
+      r.image = j.at("image").get<std::string>();
+      const auto& e = j.at("ellipse");
+      if (!e.is_null()) {
+        Ellipse el{e.at("x").get<double>(), e.at("y").get<double>(), e.at("a").get<double>(),
+                   e.at("b").get<double>(), e.at("angle").get<double>() * M_PI / 180.0};
+        if (!(el.a > 0 && el.b > 0)) {
+          *error = where + "axes must be positive";
+          return {};
+        }
+        r.ellipse = canonicalEllipse(el);
+      }
+      records.push_back(std::move(r));
+    } catch (const nlohmann::json::exception& ex) {
+      *error = where + ex.what();
+      return {};
+    }
+  }
+  return records;
+}
+
+}  // namespace dockring

@@ -1,0 +1,40 @@
+// Readers of the public ellipse data sets and of the project's JSON-lines truth files.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "detector/ellipse_geometry.h"
+
+namespace dockring {
+
+enum class DatasetKind { Prasad, PrasadPlus, Tableware };
+
+// Parses "prasad", "prasad_plus" or "tableware"; false for anything else.
+bool parseDatasetKind(const std::string& name, DatasetKind* kind);
+
+struct DatasetImage {
+  std::string imagePath;       // full path of the image
+  std::vector<Ellipse> truth;  // its annotated ellipses
+};
+
+// Lists the images of a data set folder (as laid out in shared/datasets) with their truth, in
+// name order. Sets `error` and returns nothing when the folder is not such a set.
+std::vector<DatasetImage> loadDataset(DatasetKind kind, const std::string& dir,
+                                      std::string* error);
+
+// Reads a ground-truth text file: N, then N lines "x y a b angle" (angle in radians when
+// `radians`, else degrees). False on a malformed file.
+bool readGroundTruthText(const std::string& path, bool radians, std::vector<Ellipse>* out);
+
+// One line of a truth.jsonl: {"image": ..., "ellipse": {x, y, a, b, angle (degrees)} | null}.
+struct TruthRecord {
+  std::string image;
+  std::optional<Ellipse> ellipse;
+};
+
+// Reads a truth.jsonl file; sets `error` (naming the file and line) on failure.
+std::vector<TruthRecord> readTruthJsonl(const std::string& path, std::string* error);
+
+}  // namespace dockring
