@@ -49,7 +49,7 @@ Detection EllipseDetector::detect(const cv::Mat& image, DetectMode mode) {
   findTriplets(arcs_, options_.grouping, &groupingScratch_, &triplets_);
   result.ms.grouping = msSince(t);
 
-  evaluateTriplets(&result.ms);
+  evaluateCandidates(&result.ms);
 
   t = Clock::now();
   keepDistinct(options_.selection, &candidates_);
@@ -72,36 +72,51 @@ Detection EllipseDetector::detect(const cv::Mat& image, DetectMode mode) {
   return result;
 }
 
-void EllipseDetector::evaluateTriplets(StageTimes* ms) {
+bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
   const double diagonal = std::hypot(edges_.edges.cols, edges_.edges.rows);
   const FitOptions& fo = options_.fit;
-  for (const ArcTriplet& triplet : triplets_) {
-    auto t = Clock::now();
-    ranges_.clear();
-    for (int id : triplet.arcs) ranges_.push_back({arcs_.arcs[id].begin, arcs_.arcs[id].end});
-    Ellipse e;
-    const bool fitted = fitEllipseDirect(arcs_.points, ranges_, &e);
-    ms->fit += msSince(t);
-    if (!fitted || e.b < fo.minSemiAxis || e.b < fo.minAxisRatio * e.a ||
-        e.a > fo.maxSemiAxisPerDiagonal * diagonal) {
-      continue;
+  auto t = Clock::now();
+  ranges_.clear();
+  for (int k = 0; k < count; ++k) ranges_.push_back({arcs_.arcs[ids[k]].begin, arcs_.arcs[ids[k]].end});
+  Ellipse e;
+  const bool fitted = fitEllipseDirect(arcs_.points, ranges_, &e);
+  ms->fit += msSince(t);
+  if (!fitted || e.b < fo.minSemiAxis || e.b < fo.minAxisRatio * e.a ||
+      e.a > fo.maxSemiAxisPerDiagonal * diagonal) {
+    return false;
+  }
+  t = Clock::now();
+  DetectedEllipse c;
+  c.ellipse = e;
+  c.polarity = arcs_.arcs[ids[0]].polarity;
+  c.arcScore = arcScore(arcs_.points, ranges_, e, options_.validation.inlierDistance);
+  bool accepted = false;
+  if (c.arcScore > options_.validation.minArcScore) {
+    const PerimeterSupport s = perimeterSupport(edges_, e, c.polarity, options_.validation);
+    const double minSupport = count == 2 ? options_.validation.minSupportTwoArcs : 0.0;
+    if (s.insideShare >= options_.validation.minInsideShare && s.support >= minSupport) {
+      c.support = s.support;
+      c.quality = c.arcScore * c.support;
+      for (int k = 0; k < count; ++k) c.arcs[k] = ids[k];
+      c.arcCount = count;
+      candidates_.push_back(c);
+      accepted = true;
     }
-    t = Clock::now();
-    DetectedEllipse c;
-    c.ellipse = e;
-    c.polarity = arcs_.arcs[triplet.arcs[0]].polarity;
-    c.arcScore = arcScore(arcs_.points, ranges_, e, options_.validation.inlierDistance);
-    if (c.arcScore > options_.validation.minArcScore) {
-      const PerimeterSupport s = perimeterSupport(edges_, e, c.polarity, options_.validation);
-      if (s.insideShare >= options_.validation.minInsideShare) {
-        c.support = s.support;
-        c.quality = c.arcScore * c.support;
-        for (int k = 0; k < 3; ++k) c.arcs[k] = triplet.arcs[k];
-        c.arcCount = 3;
-        candidates_.push_back(c);
-      }
+  }
+  ms->validate += msSince(t);
+  return accepted;
+}
+
+void EllipseDetector::evaluateCandidates(StageTimes* ms) {
+  for (const ArcTriplet& triplet : triplets_) evaluateGroup(triplet.arcs, 3, ms);
+  // Two-arc groups reach ellipses that occlusion or small size left with fewer quarters.
+  int budget = options_.grouping.maxPairFits;
+  for (const auto& pairs : groupingScratch_.pairs) {
+    for (const ArcPair& p : pairs) {
+      if (budget-- <= 0) return;
+      const int ids[2] = {p.first, p.second};
+      evaluateGroup(ids, 2, ms);
     }
-    ms->validate += msSince(t);
   }
 }
 

@@ -56,10 +56,14 @@ class EllipseDetector {
   // The intermediate results of the last detect(), for drawing and tests.
   const EdgeMap& edges() const { return edges_; }
   const ArcSet& arcs() const { return arcs_; }
+  // Every validated candidate of the last detect(), distinct and best first.
+  const std::vector<DetectedEllipse>& candidates() const { return candidates_; }
   const DetectorOptions& options() const { return options_; }
 
  private:
-  void evaluateTriplets(StageTimes* ms);
+  // Fits, validates and keeps one group of arcs; true when it became a candidate.
+  bool evaluateGroup(const int* ids, int count, StageTimes* ms);
+  void evaluateCandidates(StageTimes* ms);
 
   DetectorOptions options_;
   EdgeMap edges_;

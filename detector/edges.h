@@ -10,13 +10,13 @@ namespace dockring {
 struct EdgeOptions {
   // Gaussian pre-smoothing kernel size (odd, >= 3), or 0 for none. Suppresses sensor noise and
   // JPEG blocking that would otherwise break arcs into short pieces.
-  int blurKernel = 5;
+  int blurKernel = 3;
   // Gaussian sigma of the pre-smoothing; 0 lets OpenCV derive it from the kernel size.
-  double blurSigma = 1.0;
+  double blurSigma = 0.8;
   // Canny hysteresis thresholds on the L2 magnitude of the 3x3 Sobel derivatives
   // (a step of 1 grey level gives magnitude 4).
-  double cannyLow = 40.0;
-  double cannyHigh = 90.0;
+  double cannyLow = 60.0;
+  double cannyHigh = 150.0;
 
   // Returns an empty string when the options are valid, else what is wrong.
   std::string Check() const;

@@ -14,6 +14,7 @@ std::string GroupingOptions::Check() const {
   if (!(centreToleranceRelative >= 0)) return "grouping.centre_tolerance_relative must be >= 0";
   if (maxPairs < 1) return "grouping.max_pairs must be >= 1";
   if (maxTriplets < 1) return "grouping.max_triplets must be >= 1";
+  if (maxPairFits < 0) return "grouping.max_pair_fits must be >= 0";
   return "";
 }
 

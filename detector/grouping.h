@@ -23,11 +23,13 @@ struct GroupingOptions {
   int chordSamples = 12;
   // Two pair centres of a triplet must agree within max(centreTolerance,
   // centreToleranceRelative x the triplet's half extent), pixels.
-  double centreTolerance = 3.0;
-  double centreToleranceRelative = 0.08;
+  double centreTolerance = 5.0;
+  double centreToleranceRelative = 0.3;
   // Bounds that keep clutter from making grouping combinatorial; longest arcs are tried first.
   int maxPairs = 4000;
   int maxTriplets = 600;
+  // Pairs also fitted on their own (0 turns two-arc candidates off), longest arcs first.
+  int maxPairFits = 400;
 
   std::string Check() const;
 };

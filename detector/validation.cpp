@@ -12,6 +12,9 @@ std::string ValidationOptions::Check() const {
   if (!(supportCosine >= -1 && supportCosine <= 1)) {
     return "validation.support_cosine must be in [-1, 1]";
   }
+  if (!(minSupportTwoArcs >= 0 && minSupportTwoArcs <= 1)) {
+    return "validation.min_support_two_arcs must be in [0, 1]";
+  }
   if (!(minInsideShare > 0 && minInsideShare <= 1)) {
     return "validation.min_inside_share must be in (0, 1]";
   }

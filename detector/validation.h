@@ -22,8 +22,11 @@ struct ValidationOptions {
   double minArcScore = 0.8;
   // Perimeter support: an edge pixel within this many pixels of the sampled perimeter point...
   int supportRadius = 1;
-  // ... whose gradient lies within acos(supportCosine) of the ellipse normal (polarity-signed).
-  double supportCosine = 0.7;
+  // ... whose gradient lies within acos(supportCosine) of the ellipse normal (polarity-signed;
+  // 0.92 is about 23 degrees: looser lets texture back false ellipses on cluttered images).
+  double supportCosine = 0.92;
+  // Two-arc candidates (half an ellipse or less seen) need at least this perimeter support.
+  double minSupportTwoArcs = 0.8;
   // Ellipses with less than this share of their perimeter inside the image are rejected.
   double minInsideShare = 0.5;
 
