@@ -25,6 +25,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"edges", "canny_high", &o.edges.cannyHigh},
       {"arcs", "min_length", &o.arcs.minLength},
       {"arcs", "straight_tolerance", &o.arcs.straightTolerance},
+      {"arcs", "straight_relative", &o.arcs.straightRelative},
       {"arcs", "corner_ratio", &o.arcs.cornerRatio},
       {"arcs", "end_normal_pixels", &o.arcs.endNormalPixels},
       {"grouping", "position_tolerance", &o.grouping.positionTolerance},

@@ -11,9 +11,10 @@ namespace {
 constexpr int kShift = 4;  // cv::ellipse sub-pixel bits
 constexpr double kScale = 1 << kShift;
 
+// cv::ellipse's filled anti-aliased shape is half a pixel larger than its axes.
 void fillEllipse(cv::Mat& img, const Ellipse& e, const cv::Scalar& colour) {
   cv::ellipse(img, cv::Point(std::lround(e.x * kScale), std::lround(e.y * kScale)),
-              cv::Size(std::lround(e.a * kScale), std::lround(e.b * kScale)),
+              cv::Size(std::lround((e.a - 0.5) * kScale), std::lround((e.b - 0.5) * kScale)),
               e.angleRad * 180.0 / M_PI, 0, 360, colour, cv::FILLED, cv::LINE_AA, kShift);
 }
 }  // namespace

@@ -8,6 +8,9 @@ namespace dockring {
 std::string ArcOptions::Check() const {
   if (minLength < 3) return "arcs.min_length must be >= 3";
   if (!(straightTolerance >= 0)) return "arcs.straight_tolerance must be >= 0";
+  if (!(straightRelative >= 0 && straightRelative < 0.5)) {
+    return "arcs.straight_relative must be in [0, 0.5)";
+  }
   if (!(cornerRatio >= 0 && cornerRatio < 1)) return "arcs.corner_ratio must be in [0, 1)";
   if (endNormalPixels < 1) return "arcs.end_normal_pixels must be >= 1";
   return "";
@@ -139,7 +142,11 @@ void splitAndEmit(const EdgeMap& edges, const ArcOptions& options, int gradQuadr
     if (end - begin < options.minLength) continue;
     int m = begin;
     const double s = signedSagitta(comp, begin, end, &m);
-    if (std::abs(s) < options.straightTolerance) continue;
+    const cv::Point chord = comp[end - 1] - comp[begin];
+    const double chordLength = std::hypot(chord.x, chord.y);
+    if (std::abs(s) < std::max(options.straightTolerance, options.straightRelative * chordLength)) {
+      continue;
+    }
     if (m > begin + 1 && m < end - 2) {
       const double sl = std::abs(signedSagitta(comp, begin, m + 1, nullptr));
       const double sr = std::abs(signedSagitta(comp, m, end, nullptr));

@@ -34,8 +34,11 @@ enum class Polarity : int8_t { DarkInside = 1, BrightInside = -1 };
 struct ArcOptions {
   // T_p: arcs with fewer pixels are dropped.
   int minLength = 12;
-  // Arcs whose largest distance from their chord is below this many pixels are straight: dropped.
+  // Arcs whose largest distance from their chord is below max(straightTolerance pixels,
+  // straightRelative x chord length) are straight: dropped. A quarter of an ellipse with
+  // b / a = 0.12 (the flattest the fit accepts) still has 0.05.
   double straightTolerance = 1.0;
+  double straightRelative = 0.02;
   // An arc is cut at its farthest point from the chord when one half deviates from its own chord
   // by less than this fraction of the whole arc's deviation (a corner, or a curve running into a
   // straight edge). An elliptic quarter arc gives about 0.25.

@@ -49,11 +49,12 @@ bool arcInsideTangents(const Arc& tangents, const Arc& other, double tol, double
   return true;
 }
 
-// Where the line through `a` with direction `d` crosses the (ordered) arc, by bisection on the
-// side of the line; false when both ends of the arc lie on one side.
-bool crossArc(const std::vector<cv::Point>& pts, const Arc& arc, const Eigen::Vector2d& a,
-              const Eigen::Vector2d& d, Eigen::Vector2d* hit) {
-  auto side = [&](int i) { return d.x() * (pts[i].y - a.y()) - d.y() * (pts[i].x - a.x()); };
+// Where the line {p : cross(d, p) = offset} crosses the (ordered) arc, interpolated between the
+// two pixels it passes, by bisection on the side of the line; false when both ends of the arc lie
+// on one side.
+bool crossArc(const std::vector<cv::Point>& pts, const Arc& arc, const Eigen::Vector2d& d,
+              double offset, Eigen::Vector2d* hit) {
+  auto side = [&](int i) { return d.x() * pts[i].y - d.y() * pts[i].x - offset; };
   int lo = arc.begin, hi = arc.end - 1;
   double slo = side(lo), shi = side(hi);
   if ((slo > 0) == (shi > 0)) return false;
@@ -68,23 +69,51 @@ bool crossArc(const std::vector<cv::Point>& pts, const Arc& arc, const Eigen::Ve
       shi = sm;
     }
   }
-  const double t = slo / (slo - shi);
-  *hit = Eigen::Vector2d(pts[lo].x + t * (pts[hi].x - pts[lo].x),
-                         pts[lo].y + t * (pts[hi].y - pts[lo].y));
+  // Intersect with the straight line through the few pixels around the crossing: averaging them
+  // removes most of the pixel staircase.
+  const int from = std::max(arc.begin, lo - 3), to = std::min(arc.end - 1, hi + 3);
+  Eigen::Vector2d mean(0, 0);
+  for (int i = from; i <= to; ++i) mean += Eigen::Vector2d(pts[i].x, pts[i].y);
+  mean /= double(to - from + 1);
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (int i = from; i <= to; ++i) {
+    const Eigen::Vector2d q = Eigen::Vector2d(pts[i].x, pts[i].y) - mean;
+    cov += q * q.transpose();
+  }
+  const double angle = 0.5 * std::atan2(2.0 * cov(0, 1), cov(0, 0) - cov(1, 1));
+  const Eigen::Vector2d u(std::cos(angle), std::sin(angle));
+  const double denom = d.x() * u.y() - d.y() * u.x();
+  if (std::abs(denom) < 0.1) {  // local line nearly parallel to the chord: plain interpolation
+    const double t = slo / (slo - shi);
+    *hit = Eigen::Vector2d(pts[lo].x + t * (pts[hi].x - pts[lo].x),
+                           pts[lo].y + t * (pts[hi].y - pts[lo].y));
+    return true;
+  }
+  const double t = (offset - (d.x() * mean.y() - d.y() * mean.x())) / denom;
+  *hit = mean + t * u;
   return true;
 }
 
-// Line through the midpoints of chords from `from` to `to` parallel to `d` (point and direction).
-bool midpointLine(const std::vector<cv::Point>& pts, const Arc& from, const Arc& to,
-                  const Eigen::Vector2d& d, int samples, std::vector<Eigen::Vector2d>* mids,
+// Line through the midpoints of chords between the two arcs parallel to `d` (point and
+// direction). The chords are evenly spaced over the offsets both arcs span, and both of their
+// ends are interpolated, so pixel steps average out.
+bool midpointLine(const std::vector<cv::Point>& pts, const Arc& first, const Arc& second,
+                  Eigen::Vector2d d, int samples, std::vector<Eigen::Vector2d>* mids,
                   Eigen::Vector2d* point, Eigen::Vector2d* dir) {
   mids->clear();
-  const int n = from.size();
+  d.normalize();
+  auto offsetOf = [&](const Eigen::Vector2d& p) { return d.x() * p.y() - d.y() * p.x(); };
+  const double f0 = offsetOf(first.left), f1 = offsetOf(first.right);
+  const double s0 = offsetOf(second.left), s1 = offsetOf(second.right);
+  const double lo = std::max(std::min(f0, f1), std::min(s0, s1));
+  const double hi = std::min(std::max(f0, f1), std::max(s0, s1));
+  if (hi - lo < 2.0) return false;
   for (int k = 0; k < samples; ++k) {
-    const cv::Point p = pts[from.begin + (n - 1) * k / (samples - 1)];
-    const Eigen::Vector2d a(p.x, p.y);
-    Eigen::Vector2d hit;
-    if (crossArc(pts, to, a, d, &hit)) mids->push_back(0.5 * (a + hit));
+    const double offset = lo + (hi - lo) * (k + 0.5) / samples;
+    Eigen::Vector2d a, b;
+    if (crossArc(pts, first, d, offset, &a) && crossArc(pts, second, d, offset, &b)) {
+      mids->push_back(0.5 * (a + b));
+    }
   }
   if (mids->size() < 3) return false;
   Eigen::Vector2d mean(0, 0);
@@ -92,9 +121,9 @@ bool midpointLine(const std::vector<cv::Point>& pts, const Arc& from, const Arc&
   mean /= double(mids->size());
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   for (const auto& m : *mids) cov += (m - mean) * (m - mean).transpose();
+  if (cov.trace() < 1.0) return false;  // midpoints bunched: no direction
   // Principal direction of a 2x2 symmetric matrix in closed form.
   const double angle = 0.5 * std::atan2(2.0 * cov(0, 1), cov(0, 0) - cov(1, 1));
-  if (cov.trace() < 1.0) return false;  // midpoints bunched: no direction
   *point = mean;
   *dir = Eigen::Vector2d(std::cos(angle), std::sin(angle));
   return true;
@@ -116,17 +145,27 @@ bool pairCentre(const ArcSet& arcs, const Arc& first, const Arc& second, int sam
                 Eigen::Vector2d* centre) {
   std::vector<Eigen::Vector2d> mids;
   mids.reserve(samples);
-  Eigen::Vector2d p1, d1, p2, d2;
-  const Eigen::Vector2d dirA = second.mid - farEnd(first, second.mid);
-  const Eigen::Vector2d dirB = first.mid - farEnd(second, first.mid);
-  if (!midpointLine(arcs.points, first, second, dirA, samples, &mids, &p1, &d1)) return false;
-  if (!midpointLine(arcs.points, second, first, dirB, samples, &mids, &p2, &d2)) return false;
-  // p1 + s d1 = p2 + t d2.
-  const double det = d1.x() * (-d2.y()) - d1.y() * (-d2.x());
-  if (std::abs(det) < 0.05) return false;  // lines within 3 degrees of parallel
-  const Eigen::Vector2d r = p2 - p1;
-  const double s = (r.x() * (-d2.y()) - r.y() * (-d2.x())) / det;
-  *centre = p1 + s * d1;
+  const Eigen::Vector2d& farFirst = farEnd(first, second.mid);
+  const Eigen::Vector2d& farSecond = farEnd(second, first.mid);
+  // The paper's two directions (an arc's end to the other's middle), and the chord joining the
+  // outer ends, which spans the pair best. The centre is the least-squares meeting point of the
+  // midpoint lines.
+  const Eigen::Vector2d dirs[3] = {second.mid - farFirst, first.mid - farSecond,
+                                   farSecond - farFirst};
+  Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d rhs(0, 0);
+  int lines = 0;
+  for (const Eigen::Vector2d& d : dirs) {
+    Eigen::Vector2d p, dir;
+    if (!midpointLine(arcs.points, first, second, d, samples, &mids, &p, &dir)) continue;
+    const Eigen::Vector2d n(-dir.y(), dir.x());
+    normal += n * n.transpose();
+    rhs += n * n.dot(p);
+    ++lines;
+  }
+  // Two lines at least, not within about 3 degrees of parallel.
+  if (lines < 2 || normal.determinant() < 0.05 * 0.05 * lines) return false;
+  *centre = normal.inverse() * rhs;
   return true;
 }
 

@@ -1,6 +1,17 @@
 add_executable(detector_tests
   ../catch_main.cpp
   arcs_test.cpp
+  detector_test.cpp
+  edges_test.cpp
+  ellipse_fit_test.cpp
+  ellipse_geometry_test.cpp
+  grouping_test.cpp
+  refinement_test.cpp
+  selection_test.cpp
+  validation_test.cpp
 )
-target_link_libraries(detector_tests PRIVATE dockring_detector Catch2::Catch2)
+target_link_libraries(detector_tests PRIVATE dockring_detector dockring_eval Catch2::Catch2)
+target_include_directories(detector_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(detector_tests PRIVATE
+  DOCKRING_DEFAULT_DATASETS="${DOCKRING_DATASETS_DIR}")
 catch_discover_tests(detector_tests)

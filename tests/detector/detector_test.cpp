@@ -1,0 +1,146 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <random>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "detector/detector.h"
+#include "eval/dataset.h"
+#include "eval/matching.h"
+#include "tests/test_data.h"
+#include "tests/test_scenes.h"
+
+using dockring::DetectMode;
+using dockring::Ellipse;
+
+namespace {
+// A ring as the paper sees it: dark hatch, bright face, mid-grey body around.
+cv::Mat ringScene(const Ellipse& inner, cv::Size size) {
+  cv::Mat img(size, CV_8UC1, cv::Scalar(70));
+  Ellipse face = inner;
+  face.a *= 1.3;
+  face.b *= 1.3;
+  dockring::test::fillEllipse(img, face, 190);
+  dockring::test::fillEllipse(img, inner, 25);
+  dockring::test::addNoise(img, 4, 9);
+  return img;
+}
+}  // namespace
+
+TEST_CASE("ring mode finds the inner boundary of drawn rings at many poses") {
+  std::mt19937 rng(31);
+  dockring::EllipseDetector detector;
+  for (int i = 0; i < 30; ++i) {
+    const Ellipse truth = dockring::test::randomEllipse(rng, {640, 480}, 15, 150, 0.5);
+    const auto d = detector.detect(ringScene(truth, {640, 480}), DetectMode::Ring);
+    INFO("ring " << i << ": " << truth.x << "," << truth.y << " a " << truth.a << " b " << truth.b);
+    REQUIRE(d.ellipses.size() == 1);
+    CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, truth) > 0.95);
+    CHECK(std::hypot(d.ellipses[0].ellipse.x - truth.x, d.ellipses[0].ellipse.y - truth.y) < 1.0);
+  }
+}
+
+TEST_CASE("ring mode returns nothing on flat gray, noise, rectangles and a bright disk") {
+  dockring::EllipseDetector detector;
+  const cv::Size size(480, 360);
+  cv::Mat flat(size, CV_8UC1, cv::Scalar(128));
+  cv::Mat noise = flat.clone();
+  dockring::test::addNoise(noise, 50, 3);
+  cv::Mat rects(size, CV_8UC1, cv::Scalar(40));
+  std::mt19937 rng(4);
+  for (int k = 0; k < 12; ++k) {
+    const int x = rng() % 400, y = rng() % 300;
+    cv::rectangle(rects, {x, y}, {x + 20 + int(rng() % 60), y + 20 + int(rng() % 60)},
+                  cv::Scalar(100 + rng() % 150), cv::FILLED);
+  }
+  const Ellipse disk{240, 180, 80, 60, 0.3};
+  cv::Mat bright = dockring::test::ellipseImage(size, disk, 220, 40);
+  for (const cv::Mat* img : {&flat, &noise, &rects, &bright}) {
+    CHECK(detector.detect(*img, DetectMode::Ring).ellipses.empty());
+  }
+  // The bright-inside disk is an ellipse all the same: --all reports it.
+  const auto all = detector.detect(bright, DetectMode::All);
+  REQUIRE(!all.ellipses.empty());
+  CHECK(all.ellipses[0].polarity == dockring::Polarity::BrightInside);
+  CHECK(dockring::ellipseIoU(all.ellipses[0].ellipse, disk) > 0.95);
+}
+
+TEST_CASE("all mode finds several ellipses of both polarities, best first") {
+  cv::Mat img(360, 640, CV_8UC1, cv::Scalar(120));
+  const Ellipse dark{150, 180, 90, 60, 0.2}, bright{450, 170, 70, 50, 1.2};
+  dockring::test::fillEllipse(img, dark, 20);
+  dockring::test::fillEllipse(img, bright, 230);
+  dockring::EllipseDetector detector;
+  const auto d = detector.detect(img, DetectMode::All);
+  std::vector<Ellipse> found;
+  for (const auto& e : d.ellipses) found.push_back(e.ellipse);
+  CHECK(dockring::matchEllipses(found, {dark, bright}).truePositives == 2);
+  for (size_t i = 1; i < d.ellipses.size(); ++i) {
+    CHECK(d.ellipses[i - 1].quality >= d.ellipses[i].quality);
+  }
+}
+
+TEST_CASE("tiny, empty and odd images give no ellipse and no crash") {
+  dockring::EllipseDetector detector;
+  CHECK(detector.detect(cv::Mat(), DetectMode::All).ellipses.empty());
+  CHECK(detector.detect(cv::Mat(1, 1, CV_8UC1, cv::Scalar(3)), DetectMode::All).ellipses.empty());
+  CHECK(detector.detect(cv::Mat(1, 5000, CV_8UC1, cv::Scalar(3)), DetectMode::All).ellipses.empty());
+  cv::Mat checker(200, 200, CV_8UC1);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 200; ++x) checker.at<uchar>(y, x) = ((x + y) % 2) * 255;
+  CHECK_NOTHROW(detector.detect(checker, DetectMode::All));
+}
+
+TEST_CASE("the detector reports every stage's time") {
+  dockring::EllipseDetector detector;
+  const auto d = detector.detect(ringScene({200, 150, 60, 50, 0.1}, {400, 300}), DetectMode::Ring);
+  CHECK(d.ms.edges > 0);
+  CHECK(d.ms.arcs > 0);
+  CHECK(d.ms.total >= d.ms.edges + d.ms.arcs + d.ms.grouping);
+}
+
+TEST_CASE("invalid options are refused at construction") {
+  dockring::DetectorOptions o;
+  o.validation.inlierDistance = -1;
+  CHECK_THROWS_AS(dockring::EllipseDetector(o), std::invalid_argument);
+}
+
+TEST_CASE("docking_lab photos: ring mode returns the inner ring (IoU >= 0.8, centre within 2 px)") {
+  const std::string dir = dockring::test::datasetsDir() + "/docking_lab";
+  std::string error;
+  const auto truth = dockring::readTruthJsonl(dir + "/truth.jsonl", &error);
+  INFO(error);
+  REQUIRE(truth.size() == 2);
+  dockring::EllipseDetector detector;
+  for (const auto& t : truth) {
+    const cv::Mat img = cv::imread(dir + "/" + t.image);
+    REQUIRE(!img.empty());
+    const auto d = detector.detect(img, DetectMode::Ring);
+    INFO(t.image);
+    REQUIRE(d.ellipses.size() == 1);
+    const Ellipse& e = d.ellipses[0].ellipse;
+    CHECK(dockring::ellipseIoU(e, *t.ellipse) >= 0.8);
+    CHECK(std::hypot(e.x - t.ellipse->x, e.y - t.ellipse->y) <= 2.0);
+  }
+}
+
+TEST_CASE("prasad, all mode, literature protocol: F >= 0.40 (EDCircles' level)") {
+  std::string error;
+  const auto set = dockring::loadDataset(dockring::DatasetKind::Prasad,
+                                         dockring::test::datasetsDir() + "/prasad", &error);
+  INFO(error);
+  REQUIRE(set.size() > 150);
+  dockring::EllipseDetector detector;
+  dockring::MatchCounts total;
+  for (const auto& image : set) {
+    const cv::Mat img = cv::imread(image.imagePath);
+    REQUIRE(!img.empty());
+    std::vector<Ellipse> found;
+    for (const auto& e : detector.detect(img, DetectMode::All).ellipses) found.push_back(e.ellipse);
+    total += dockring::matchEllipses(found, image.truth);
+  }
+  WARN("prasad: P " << total.precision() << " R " << total.recall() << " F " << total.fMeasure());
+  CHECK(total.fMeasure() >= 0.40);
+}

@@ -1,0 +1,52 @@
+#include <catch2/catch.hpp>
+
+#include "detector/edges.h"
+#include "tests/test_scenes.h"
+
+TEST_CASE("edges of a drawn disk lie on its boundary, with outward gradients") {
+  const dockring::Ellipse e{160, 120, 60, 60, 0};
+  const cv::Mat img = dockring::test::ellipseImage({320, 240}, e, 40, 200);
+  dockring::EdgeMap map;
+  dockring::detectEdges(img, {}, &map);
+  int count = 0;
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) {
+      if (!map.edges.at<uchar>(y, x)) continue;
+      ++count;
+      const double r = std::hypot(x - e.x, y - e.y);
+      CHECK(std::abs(r - 60) < 1.5);
+      // Dark inside: the gradient points away from the centre.
+      CHECK(map.dx.at<short>(y, x) * (x - e.x) + map.dy.at<short>(y, x) * (y - e.y) > 0);
+    }
+  }
+  CHECK(count > 300);  // about the perimeter, 377 px
+}
+
+TEST_CASE("colour and BGRA input give the same edges as gray") {
+  const cv::Mat gray = dockring::test::ellipseImage({200, 150}, {100, 75, 40, 25, 0.5}, 30, 210);
+  cv::Mat bgr, bgra;
+  cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+  cv::cvtColor(gray, bgra, cv::COLOR_GRAY2BGRA);
+  dockring::EdgeMap a, b, c;
+  dockring::detectEdges(gray, {}, &a);
+  dockring::detectEdges(bgr, {}, &b);
+  dockring::detectEdges(bgra, {}, &c);
+  CHECK(cv::countNonZero(a.edges != b.edges) == 0);
+  CHECK(cv::countNonZero(a.edges != c.edges) == 0);
+}
+
+TEST_CASE("a flat image has no edges") {
+  dockring::EdgeMap map;
+  dockring::detectEdges(cv::Mat(100, 100, CV_8UC1, cv::Scalar(128)), {}, &map);
+  CHECK(cv::countNonZero(map.edges) == 0);
+}
+
+TEST_CASE("EdgeOptions::Check rejects bad values by name") {
+  dockring::EdgeOptions o;
+  CHECK(o.Check().empty());
+  o.blurKernel = 4;
+  CHECK(o.Check().find("blur_kernel") != std::string::npos);
+  o = {};
+  o.cannyHigh = o.cannyLow - 1;
+  CHECK(o.Check().find("canny_high") != std::string::npos);
+}

@@ -1,0 +1,127 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <random>
+
+#include "detector/grouping.h"
+#include "tests/test_scenes.h"
+
+using dockring::Arc;
+using dockring::ArcQuadrant;
+using dockring::Ellipse;
+
+namespace {
+
+struct Scene {
+  dockring::EdgeMap edges;
+  dockring::ArcSet arcs;
+};
+
+Scene arcsOf(const cv::Mat& img) {
+  Scene s;
+  dockring::detectEdges(img, {}, &s.edges);
+  dockring::extractArcs(s.edges, {}, &s.arcs);
+  return s;
+}
+
+// Longest arc of quarter q whose middle lies within `radius` of (x, y).
+int longestArc(const dockring::ArcSet& set, ArcQuadrant q, double x, double y, double radius) {
+  int best = -1;
+  for (int i = 0; i < static_cast<int>(set.arcs.size()); ++i) {
+    const Arc& a = set.arcs[i];
+    if (a.quadrant != q || (a.mid - Eigen::Vector2d(x, y)).norm() > radius) continue;
+    if (best < 0 || a.size() > set.arcs[best].size()) best = i;
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("eq. 4: only the next quarter is adjacent") {
+  CHECK(dockring::quadrantsAdjacent(ArcQuadrant::I, ArcQuadrant::II));
+  CHECK(dockring::quadrantsAdjacent(ArcQuadrant::IV, ArcQuadrant::I));
+  CHECK_FALSE(dockring::quadrantsAdjacent(ArcQuadrant::I, ArcQuadrant::III));
+  CHECK_FALSE(dockring::quadrantsAdjacent(ArcQuadrant::II, ArcQuadrant::I));
+}
+
+TEST_CASE("arcs of one ellipse pass eqs. 5 and 6; chord centres: median within 1 px, all 2.5") {
+  std::mt19937 rng(21);
+  const dockring::GroupingOptions o;
+  std::vector<double> errors;
+  for (int i = 0; i < 30; ++i) {
+    const Ellipse e = dockring::test::randomEllipse(rng, {480, 360}, 25, 160, 0.4);
+    const Scene s = arcsOf(dockring::test::ellipseImage({480, 360}, e, 40, 200));
+    INFO("ellipse " << i << ": " << e.x << "," << e.y << " a " << e.a << " b " << e.b << " angle "
+                    << e.angleRad);
+    int ids[4];
+    for (int q = 0; q < 4; ++q) {
+      ids[q] = longestArc(s.arcs, static_cast<ArcQuadrant>(q), e.x, e.y, 2 * e.a);
+      REQUIRE(ids[q] >= 0);
+    }
+    for (int q = 0; q < 4; ++q) {
+      const Arc& first = s.arcs.arcs[ids[q]];
+      const Arc& second = s.arcs.arcs[ids[(q + 1) % 4]];
+      CHECK(dockring::positionConstraint(first, second, o.positionTolerance));
+      CHECK(dockring::tangentConstraint(first, second, o.tangentTolerance, o.tangentSlope));
+      Eigen::Vector2d c;
+      REQUIRE(dockring::pairCentre(s.arcs, first, second, o.chordSamples, &c));
+      errors.push_back((c - Eigen::Vector2d(e.x, e.y)).norm());
+      CHECK(errors.back() < 2.5);
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  CHECK(errors[errors.size() / 2] < 1.0);
+}
+
+TEST_CASE("arcs of two different ellipses fail the pair constraints or the centre test") {
+  std::mt19937 rng(22);
+  const dockring::GroupingOptions o;
+  for (int i = 0; i < 30; ++i) {
+    // Two ellipses side by side, each in its half of the frame.
+    const Ellipse e1 = dockring::test::randomEllipse(rng, {320, 360}, 20, 120, 0.4);
+    Ellipse e2 = dockring::test::randomEllipse(rng, {320, 360}, 20, 120, 0.4);
+    e2.x += 320;
+    cv::Mat img = dockring::test::ellipseImage({640, 360}, e1, 40, 200);
+    dockring::test::fillEllipse(img, e2, 40);
+    const Scene s = arcsOf(img);
+    dockring::GroupingScratch scratch;
+    std::vector<dockring::ArcTriplet> triplets;
+    dockring::findTriplets(s.arcs, o, &scratch, &triplets);
+    bool found1 = false, found2 = false;
+    for (const auto& t : triplets) {
+      int left = 0;
+      for (int id : t.arcs) left += s.arcs.arcs[id].mid.x() < 320 ? 1 : 0;
+      CHECK((left == 0 || left == 3));  // never mixed
+      (left == 3 ? found1 : found2) = true;
+    }
+    CHECK(found1);
+    CHECK(found2);
+  }
+}
+
+TEST_CASE("concentric ellipses: the inner arc and the outer arc fail the tangent test") {
+  const Ellipse inner{240, 180, 60, 45, 0.2}, outer{240, 180, 110, 85, 0.2};
+  cv::Mat img = dockring::test::ellipseImage({480, 360}, outer, 120, 220);
+  dockring::test::fillEllipse(img, inner, 30);
+  const Scene s = arcsOf(img);
+  const int i1 = longestArc(s.arcs, ArcQuadrant::I, 240, 180, 75);   // inner I
+  const int o2 = longestArc(s.arcs, ArcQuadrant::II, 240, 180, 400);  // outer II (longest)
+  REQUIRE(i1 >= 0);
+  REQUIRE(o2 >= 0);
+  REQUIRE(s.arcs.arcs[o2].size() > s.arcs.arcs[i1].size());
+  const dockring::GroupingOptions o;
+  CHECK_FALSE(dockring::tangentConstraint(s.arcs.arcs[i1], s.arcs.arcs[o2], o.tangentTolerance,
+                                          o.tangentSlope));
+}
+
+TEST_CASE("grouping is bounded on clutter") {
+  cv::Mat img(360, 480, CV_8UC1, cv::Scalar(100));
+  dockring::test::addNoise(img, 60, 5);
+  const Scene s = arcsOf(img);
+  dockring::GroupingOptions o;
+  o.maxTriplets = 50;
+  dockring::GroupingScratch scratch;
+  std::vector<dockring::ArcTriplet> triplets;
+  dockring::findTriplets(s.arcs, o, &scratch, &triplets);
+  CHECK(triplets.size() <= 50);
+}

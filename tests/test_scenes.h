@@ -1,0 +1,55 @@
+// Images drawn in code for the tests, from fixed seeds.
+#pragma once
+
+#include <cmath>
+#include <random>
+
+#include <opencv2/imgproc.hpp>
+
+#include "detector/ellipse_geometry.h"
+
+namespace dockring::test {
+
+// Draws a filled ellipse (anti-aliased, sub-pixel) of grey `inside` onto `img`. cv::ellipse's
+// filled anti-aliased shape comes out half a pixel larger than its axes (measured by area), so
+// the axes are drawn half a pixel smaller to put the boundary where `e` says.
+inline void fillEllipse(cv::Mat& img, const Ellipse& e, double inside) {
+  constexpr int kShift = 4;
+  constexpr double s = 1 << kShift;
+  cv::ellipse(img, cv::Point(std::lround(e.x * s), std::lround(e.y * s)),
+              cv::Size(std::lround((e.a - 0.5) * s), std::lround((e.b - 0.5) * s)), e.angleRad * 180.0 / M_PI, 0,
+              360, cv::Scalar::all(inside), cv::FILLED, cv::LINE_AA, kShift);
+}
+
+// A gray image of one ellipse: `inside` grey within, `outside` around it.
+inline cv::Mat ellipseImage(cv::Size size, const Ellipse& e, double inside, double outside) {
+  cv::Mat img(size, CV_8UC1, cv::Scalar::all(outside));
+  fillEllipse(img, e, inside);
+  return img;
+}
+
+// Adds zero-mean Gaussian noise of standard deviation `sigma`, from a fixed seed.
+inline void addNoise(cv::Mat& img, double sigma, int seed) {
+  cv::RNG rng(seed);
+  cv::Mat noise(img.size(), CV_32FC(img.channels()));
+  rng.fill(noise, cv::RNG::NORMAL, 0, sigma);
+  cv::Mat f;
+  img.convertTo(f, CV_32F);
+  f += noise;
+  f.convertTo(img, img.type());
+}
+
+// A random ellipse inside a frame of `size`, semi-axes in [minB, maxA], b/a >= minRatio.
+inline Ellipse randomEllipse(std::mt19937& rng, cv::Size size, double minB, double maxA,
+                             double minRatio) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Ellipse e;
+  e.a = minB + (maxA - minB) * u(rng);
+  e.b = std::max(minB, e.a * (minRatio + (1.0 - minRatio) * u(rng)));
+  e.angleRad = M_PI * u(rng);
+  e.x = e.a + 4 + (size.width - 2 * e.a - 8) * u(rng);
+  e.y = e.a + 4 + (size.height - 2 * e.a - 8) * u(rng);
+  return e;
+}
+
+}  // namespace dockring::test
