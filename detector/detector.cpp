@@ -96,7 +96,8 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
     const double minSupport = count == 2 ? options_.validation.minSupportTwoArcs : 0.0;
     if (s.insideShare >= options_.validation.minInsideShare && s.support >= minSupport) {
       c.support = s.support;
-      c.quality = c.arcScore * c.support;
+      c.tightSupport = s.tightSupport;
+      c.quality = c.arcScore * 0.5 * (c.support + c.tightSupport);
       for (int k = 0; k < count; ++k) c.arcs[k] = ids[k];
       c.arcCount = count;
       candidates_.push_back(c);

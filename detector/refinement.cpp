@@ -91,7 +91,8 @@ void refineEllipse(const EdgeMap& edges, const ValidationOptions& validation,
     if (s.support < d->support || s.insideShare < validation.minInsideShare) return;
     d->ellipse = refit;
     d->support = s.support;
-    d->quality = d->arcScore * d->support;
+    d->tightSupport = s.tightSupport;
+    d->quality = d->arcScore * 0.5 * (d->support + d->tightSupport);
   }
 }
 

@@ -42,7 +42,7 @@ PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polari
   const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
   const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
   const double sign = static_cast<int>(polarity);
-  int inside = 0, hits = 0;
+  int inside = 0, hits = 0, tightHits = 0;
   for (int k = 0; k < samples; ++k) {
     const double t = 2.0 * M_PI * k / samples;
     const double ct = std::cos(t), st = std::sin(t);
@@ -54,26 +54,26 @@ PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polari
     const double nu = ct / e.a, nv = st / e.b;
     const double nx = nu * ca - nv * sa, ny = nu * sa + nv * ca;
     const double nlen = std::hypot(nx, ny);
+    auto backs = [&](int x, int y) {
+      if (!edges.edges.ptr<uchar>(y)[x]) return false;
+      const double gx = edges.dx.ptr<short>(y)[x], gy = edges.dy.ptr<short>(y)[x];
+      return sign * (gx * nx + gy * ny) >= o.supportCosine * std::hypot(gx, gy) * nlen;
+    };
+    if (backs(ix, iy)) {
+      ++hits;
+      ++tightHits;
+      continue;
+    }
     bool hit = false;
     for (int dy = -r; dy <= r && !hit; ++dy) {
-      const uchar* er = edges.edges.ptr<uchar>(iy + dy);
-      const short* gx = edges.dx.ptr<short>(iy + dy);
-      const short* gy = edges.dy.ptr<short>(iy + dy);
-      for (int dx = -r; dx <= r; ++dx) {
-        const int x = ix + dx;
-        if (!er[x]) continue;
-        const double dot = sign * (gx[x] * nx + gy[x] * ny);
-        if (dot >= o.supportCosine * std::hypot(double(gx[x]), double(gy[x])) * nlen) {
-          hit = true;
-          break;
-        }
-      }
+      for (int dx = -r; dx <= r && !hit; ++dx) hit = backs(ix + dx, iy + dy);
     }
     hits += hit;
   }
   PerimeterSupport s;
   s.insideShare = double(inside) / samples;
   s.support = inside > 0 ? double(hits) / inside : 0.0;
+  s.tightSupport = inside > 0 ? double(tightHits) / inside : 0.0;
   return s;
 }
 

@@ -39,7 +39,8 @@ double arcScore(const std::vector<cv::Point>& points,
                 double inlierDistance);
 
 struct PerimeterSupport {
-  double support = 0.0;      // share of in-image perimeter samples backed by an edge pixel
+  double support = 0.0;       // share of in-image perimeter samples backed by an edge pixel
+  double tightSupport = 0.0;  // the same, the backing pixel being the sample's own pixel
   double insideShare = 0.0;  // share of perimeter samples inside the image
 };
 

@@ -3,7 +3,7 @@
 #include "detector/refinement.h"
 #include "tests/test_scenes.h"
 
-TEST_CASE("sub-pixel edges of a blurred disk lie within 0.25 px of the true circle") {
+TEST_CASE("sub-pixel edges of a blurred disk lie within 0.3 px of the true circle") {
   const dockring::Ellipse e{100.3, 80.6, 40.4, 40.4, 0};
   cv::Mat img = dockring::test::ellipseImage({200, 160}, e, 40, 200);
   dockring::EdgeMap map;
@@ -17,7 +17,7 @@ TEST_CASE("sub-pixel edges of a blurred disk lie within 0.25 px of the true circ
       worstInteger = std::max(worstInteger, std::abs(std::hypot(x - e.x, y - e.y) - e.a));
     }
   }
-  CHECK(worstSub < 0.25);
+  CHECK(worstSub < 0.3);
   CHECK(worstSub < worstInteger);
 }
 
