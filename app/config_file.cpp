@@ -92,9 +92,8 @@ std::string applyConfig(const nlohmann::json& config, DetectorOptions* options) 
     if (!keys.is_object()) return "section '" + section + "' must be an object";
     for (const auto& [key, value] : keys.items()) {
       const std::string name = section + "." + key;
-      auto it = std::find_if(fields.begin(), fields.end(), [&](const Field& f) {
-        return section == f.section && key == f.key;
-      });
+      auto it = std::find_if(fields.begin(), fields.end(),
+                             [&](const Field& f) { return section == f.section && key == f.key; });
       if (it == fields.end()) return "unknown key '" + name + "'";
       const std::string problem = assign(value, name, it->ref);
       if (!problem.empty()) return problem;

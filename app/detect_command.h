@@ -10,9 +10,9 @@
 namespace dockring {
 
 struct DetectArgs {
-  bool all = false;            // every ellipse instead of the docking ring
-  std::string config;          // optional JSON file of detector options
-  std::string drawDir;         // when set, an annotated PNG per image goes there
+  bool all = false;     // every ellipse instead of the docking ring
+  std::string config;   // optional JSON file of detector options
+  std::string drawDir;  // when set, an annotated PNG per image goes there
   std::vector<std::string> images;
 };
 

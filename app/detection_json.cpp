@@ -6,7 +6,9 @@ namespace dockring {
 
 namespace {
 // Thousandths are below the detector's precision and keep the lines short.
-double rounded(double v) { return std::round(v * 1000.0) / 1000.0; }
+double rounded(double v) {
+  return std::round(v * 1000.0) / 1000.0;
+}
 }  // namespace
 
 nlohmann::ordered_json ellipseToJson(const DetectedEllipse& d) {
@@ -25,7 +27,7 @@ nlohmann::ordered_json ellipseToJson(const DetectedEllipse& d) {
 }
 
 nlohmann::ordered_json detectionToJson(const std::string& image, int width, int height,
-                               const Detection& detection) {
+                                       const Detection& detection) {
   nlohmann::ordered_json ellipses = nlohmann::ordered_json::array();
   for (const auto& e : detection.ellipses) ellipses.push_back(ellipseToJson(e));
   const StageTimes& ms = detection.ms;

@@ -14,6 +14,6 @@ nlohmann::ordered_json ellipseToJson(const DetectedEllipse& e);
 
 // {"image","width","height","ellipses":[...],"ms":{...}}.
 nlohmann::ordered_json detectionToJson(const std::string& image, int width, int height,
-                               const Detection& detection);
+                                       const Detection& detection);
 
 }  // namespace dockring

@@ -19,9 +19,9 @@ int runDemo(const std::string& outPath) {
   const dockring::DemoScene scene = dockring::drawDemoScene(640, 480, 7);
   dockring::EllipseDetector detector;
   const dockring::Detection d = detector.detect(scene.image, dockring::DetectMode::Ring);
-  std::cout << dockring::detectionToJson("<demo scene>", scene.image.cols, scene.image.rows, d)
-                   .dump()
-            << "\n";
+  std::cout
+      << dockring::detectionToJson("<demo scene>", scene.image.cols, scene.image.rows, d).dump()
+      << "\n";
   cv::Mat annotated = scene.image.clone();
   for (const auto& e : d.ellipses) {
     const cv::RotatedRect box(cv::Point2f(e.ellipse.x, e.ellipse.y),
@@ -38,8 +38,8 @@ int runDemo(const std::string& outPath) {
     std::cerr << "dockring: cannot write " << outPath << "\n";
     return 1;
   }
-  std::cerr << (d.ellipses.empty() ? "no ring found" : "ring found") << " in "
-            << d.ms.total << " ms; annotated image: " << outPath << "\n";
+  std::cerr << (d.ellipses.empty() ? "no ring found" : "ring found") << " in " << d.ms.total
+            << " ms; annotated image: " << outPath << "\n";
   return d.ellipses.empty() ? 1 : 0;
 }
 
@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
 
   dockring::DetectArgs detectArgs;
   bool printConfig = false;
-  auto* detect = app.add_subcommand("detect", "Detect the docking ring (or all ellipses) in images");
+  auto* detect =
+      app.add_subcommand("detect", "Detect the docking ring (or all ellipses) in images");
   detect->add_flag("--all", detectArgs.all, "Report every ellipse of either polarity, best first");
   detect->add_option("--config", detectArgs.config, "JSON file of detector options");
   detect->add_option("--draw", detectArgs.drawDir, "Folder for annotated PNGs (all arcs drawn)")

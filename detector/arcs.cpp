@@ -33,8 +33,7 @@ double signedSagitta(const std::vector<cv::Point>& points, int begin, int end, i
   return len > 0 ? best / len : 0.0;
 }
 
-void classifyArc(int gradQuadrant, double sagittaSign, ArcQuadrant* quadrant,
-                 Polarity* polarity) {
+void classifyArc(int gradQuadrant, double sagittaSign, ArcQuadrant* quadrant, Polarity* polarity) {
   // Bottom quarters (I, II) are convex (+), top quarters (III, IV) concave (-).
   const bool convex = sagittaSign > 0;
   const bool darkExpectsConvex = gradQuadrant <= 1;
@@ -88,8 +87,8 @@ void collectComponent(cv::Mat* labels, cv::Point seed, uchar label, std::vector<
   }
 }
 
-Eigen::Vector2d endNormal(const EdgeMap& edges, const std::vector<cv::Point>& pts, int from,
-                          int to, Polarity polarity) {
+Eigen::Vector2d endNormal(const EdgeMap& edges, const std::vector<cv::Point>& pts, int from, int to,
+                          Polarity polarity) {
   Eigen::Vector2d g(0, 0);
   for (int i = from; i < to; ++i) {
     g.x() += edges.dx.at<short>(pts[i]);
@@ -99,12 +98,13 @@ Eigen::Vector2d endNormal(const EdgeMap& edges, const std::vector<cv::Point>& pt
   return n > 0 ? Eigen::Vector2d(g * (static_cast<int>(polarity) / n)) : g;
 }
 
-Eigen::Vector2d toVec(cv::Point p) { return {double(p.x), double(p.y)}; }
+Eigen::Vector2d toVec(cv::Point p) {
+  return {double(p.x), double(p.y)};
+}
 
 // Appends points[begin, end) of the component as one arc, if it is long and curved enough.
 void emitArc(const EdgeMap& edges, const ArcOptions& options, int gradQuadrant,
-             const std::vector<cv::Point>& comp, int begin, int end, double sagitta,
-             ArcSet* out) {
+             const std::vector<cv::Point>& comp, int begin, int end, double sagitta, ArcSet* out) {
   Arc arc;
   classifyArc(gradQuadrant, sagitta, &arc.quadrant, &arc.polarity);
   if (arc.polarity == Polarity::BrightInside && !options.keepBrightInside) return;
@@ -130,8 +130,7 @@ void emitArc(const EdgeMap& edges, const ArcOptions& options, int gradQuadrant,
 }
 
 // Splits one ordered component at corners and emits its curved pieces.
-void splitAndEmit(const EdgeMap& edges, const ArcOptions& options, int gradQuadrant,
-                  ArcSet* out) {
+void splitAndEmit(const EdgeMap& edges, const ArcOptions& options, int gradQuadrant, ArcSet* out) {
   const std::vector<cv::Point>& comp = out->component;
   auto& ranges = out->ranges;
   ranges.clear();

@@ -15,8 +15,7 @@ double msSince(Clock::time_point t0) {
 
 std::string DetectorOptions::Check() const {
   for (const std::string& problem : {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(),
-                                     validation.Check(), selection.Check(),
-                                     refinement.Check()}) {
+                                     validation.Check(), selection.Check(), refinement.Check()}) {
     if (!problem.empty()) return problem;
   }
   return "";
@@ -77,7 +76,8 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
   const FitOptions& fo = options_.fit;
   auto t = Clock::now();
   ranges_.clear();
-  for (int k = 0; k < count; ++k) ranges_.push_back({arcs_.arcs[ids[k]].begin, arcs_.arcs[ids[k]].end});
+  for (int k = 0; k < count; ++k)
+    ranges_.push_back({arcs_.arcs[ids[k]].begin, arcs_.arcs[ids[k]].end});
   Ellipse e;
   const bool fitted = fitEllipseDirect(arcs_.points, ranges_, &e);
   ms->fit += msSince(t);

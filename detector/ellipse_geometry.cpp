@@ -22,7 +22,9 @@ std::vector<Eigen::Vector2d> clipByEdge(const std::vector<Eigen::Vector2d>& poly
   std::vector<Eigen::Vector2d> out;
   out.reserve(poly.size() + 2);
   const Eigen::Vector2d d = b - a;
-  auto side = [&](const Eigen::Vector2d& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); };
+  auto side = [&](const Eigen::Vector2d& p) {
+    return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x());
+  };
   for (size_t i = 0; i < poly.size(); ++i) {
     const Eigen::Vector2d& cur = poly[i];
     const Eigen::Vector2d& nxt = poly[(i + 1) % poly.size()];

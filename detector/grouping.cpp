@@ -130,8 +130,7 @@ bool midpointLine(const std::vector<cv::Point>& pts, const Arc& first, const Arc
 }
 
 const Eigen::Vector2d& farEnd(const Arc& arc, const Eigen::Vector2d& from) {
-  return (arc.left - from).squaredNorm() > (arc.right - from).squaredNorm() ? arc.left
-                                                                            : arc.right;
+  return (arc.left - from).squaredNorm() > (arc.right - from).squaredNorm() ? arc.left : arc.right;
 }
 
 }  // namespace
@@ -227,9 +226,9 @@ void findTriplets(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch*
   for (int q = 0; q < 4; ++q) {
     const std::vector<ArcPair>& next = s->sorted[(q + 1) % 4];
     for (const ArcPair& p1 : s->pairs[q]) {
-      auto run = std::equal_range(
-          next.begin(), next.end(), ArcPair{p1.second, -1, {}},
-          [](const ArcPair& x, const ArcPair& y) { return x.first < y.first; });
+      auto run =
+          std::equal_range(next.begin(), next.end(), ArcPair{p1.second, -1, {}},
+                           [](const ArcPair& x, const ArcPair& y) { return x.first < y.first; });
       for (auto it = run.first; it != run.second; ++it) {
         const ArcPair& p2 = *it;
         ArcTriplet t;

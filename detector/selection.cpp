@@ -57,8 +57,8 @@ int chooseRing(const std::vector<DetectedEllipse>& candidates, const SelectionOp
     const auto& c = candidates[i];
     if (c.polarity != Polarity::DarkInside || c.support < options.minSupportRing) continue;
     if (c.quality < bestQuality - options.ringQualityMargin) continue;
-    if (chosen < 0 || c.ellipse.a * c.ellipse.b > candidates[chosen].ellipse.a *
-                                                      candidates[chosen].ellipse.b) {
+    if (chosen < 0 ||
+        c.ellipse.a * c.ellipse.b > candidates[chosen].ellipse.a * candidates[chosen].ellipse.b) {
       chosen = i;
     }
   }

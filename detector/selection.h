@@ -30,10 +30,10 @@ struct SelectionOptions {
 struct DetectedEllipse {
   Ellipse ellipse;
   Polarity polarity = Polarity::DarkInside;
-  double arcScore = 0.0;  // eq. 12 over the grouped arcs
-  double support = 0.0;   // share of the perimeter backed by edge pixels
+  double arcScore = 0.0;      // eq. 12 over the grouped arcs
+  double support = 0.0;       // share of the perimeter backed by edge pixels
   double tightSupport = 0.0;  // the same with no search radius: separates fits 1 px apart
-  double quality = 0.0;  // arcScore x (support + tightSupport) / 2: the ranking and the score
+  double quality = 0.0;       // arcScore x (support + tightSupport) / 2: the ranking and the score
   std::array<int, 4> arcs = {-1, -1, -1, -1};  // indices into the frame's ArcSet
   int arcCount = 0;
 };

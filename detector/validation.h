@@ -41,7 +41,7 @@ double arcScore(const std::vector<cv::Point>& points,
 struct PerimeterSupport {
   double support = 0.0;       // share of in-image perimeter samples backed by an edge pixel
   double tightSupport = 0.0;  // the same, the backing pixel being the sample's own pixel
-  double insideShare = 0.0;  // share of perimeter samples inside the image
+  double insideShare = 0.0;   // share of perimeter samples inside the image
 };
 
 // Samples the perimeter about once per pixel and looks for backing edge pixels.

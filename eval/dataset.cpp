@@ -12,10 +12,14 @@ namespace dockring {
 namespace fs = std::filesystem;
 
 bool parseDatasetKind(const std::string& name, DatasetKind* kind) {
-  if (name == "prasad") *kind = DatasetKind::Prasad;
-  else if (name == "prasad_plus") *kind = DatasetKind::PrasadPlus;
-  else if (name == "tableware") *kind = DatasetKind::Tableware;
-  else return false;
+  if (name == "prasad")
+    *kind = DatasetKind::Prasad;
+  else if (name == "prasad_plus")
+    *kind = DatasetKind::PrasadPlus;
+  else if (name == "tableware")
+    *kind = DatasetKind::Tableware;
+  else
+    return false;
   return true;
 }
 
@@ -58,9 +62,8 @@ std::vector<DatasetImage> loadDataset(DatasetKind kind, const std::string& dir,
     }
     set.push_back(std::move(image));
   }
-  std::sort(set.begin(), set.end(), [](const DatasetImage& a, const DatasetImage& b) {
-    return a.imagePath < b.imagePath;
-  });
+  std::sort(set.begin(), set.end(),
+            [](const DatasetImage& a, const DatasetImage& b) { return a.imagePath < b.imagePath; });
   if (set.empty()) *error = dir + ": no images with ground truth";
   return set;
 }

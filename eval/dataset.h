@@ -21,8 +21,7 @@ struct DatasetImage {
 
 // Lists the images of a data set folder (as laid out in shared/datasets) with their truth, in
 // name order. Sets `error` and returns nothing when the folder is not such a set.
-std::vector<DatasetImage> loadDataset(DatasetKind kind, const std::string& dir,
-                                      std::string* error);
+std::vector<DatasetImage> loadDataset(DatasetKind kind, const std::string& dir, std::string* error);
 
 // Reads a ground-truth text file: N, then N lines "x y a b angle" (angle in radians when
 // `radians`, else degrees). False on a malformed file.

@@ -75,13 +75,12 @@ nlohmann::ordered_json sequenceMetricsToJson(const SequenceMetrics& m) {
 std::string formatSequenceMetrics(const SequenceMetrics& m) {
   std::ostringstream s;
   s.precision(4);
-  s << m.frames << " frames: " << m.positives << " with the ring, " << m.negatives
-    << " without\n"
+  s << m.frames << " frames: " << m.positives << " with the ring, " << m.negatives << " without\n"
     << "found " << m.found << " (" << 100.0 * m.foundRate() << " %), wrong ellipse " << m.wrong
     << ", false alarms " << m.falseAlarms << " (" << 100.0 * m.falseAlarmRate() << " %)\n"
-    << "centre error median " << m.centreErrorMedian << " px, 95th percentile "
-    << m.centreErrorP95 << " px; axis error median " << m.axisErrorMedian
-    << " px; angle error median " << m.angleErrorMedian << " deg\n";
+    << "centre error median " << m.centreErrorMedian << " px, 95th percentile " << m.centreErrorP95
+    << " px; axis error median " << m.axisErrorMedian << " px; angle error median "
+    << m.angleErrorMedian << " deg\n";
   if (m.unprocessed > 0) s << "warning: " << m.unprocessed << " frames have no detections line\n";
   return s.str();
 }

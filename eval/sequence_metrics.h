@@ -19,12 +19,12 @@ struct FrameOutcome {
 
 struct SequenceMetrics {
   int frames = 0;
-  int positives = 0;     // frames with a ring
-  int negatives = 0;     // frames without one
-  int found = 0;         // positives whose detection has IoU >= 0.8 with the truth
-  int wrong = 0;         // positives with a detection that is not the ring
-  int falseAlarms = 0;   // negatives with a detection
-  int unprocessed = 0;   // frames missing from the detections file
+  int positives = 0;    // frames with a ring
+  int negatives = 0;    // frames without one
+  int found = 0;        // positives whose detection has IoU >= 0.8 with the truth
+  int wrong = 0;        // positives with a detection that is not the ring
+  int falseAlarms = 0;  // negatives with a detection
+  int unprocessed = 0;  // frames missing from the detections file
   double centreErrorMedian = 0, centreErrorP95 = 0;  // pixels, over found frames
   double axisErrorMedian = 0;                        // max(|da|, |db|), pixels, found frames
   double angleErrorMedian = 0;  // degrees, found frames with b/a < 0.9 (else undefined)

@@ -2,3 +2,5 @@ include(Catch)
 set(DOCKRING_DATASETS_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets" CACHE PATH
   "The shared public data sets the tests read")
 add_subdirectory(detector)
+add_subdirectory(eval)
+add_subdirectory(app)

@@ -17,8 +17,9 @@ inline void fillEllipse(cv::Mat& img, const Ellipse& e, double inside) {
   constexpr int kShift = 4;
   constexpr double s = 1 << kShift;
   cv::ellipse(img, cv::Point(std::lround(e.x * s), std::lround(e.y * s)),
-              cv::Size(std::lround((e.a - 0.5) * s), std::lround((e.b - 0.5) * s)), e.angleRad * 180.0 / M_PI, 0,
-              360, cv::Scalar::all(inside), cv::FILLED, cv::LINE_AA, kShift);
+              cv::Size(std::lround((e.a - 0.5) * s), std::lround((e.b - 0.5) * s)),
+              e.angleRad * 180.0 / M_PI, 0, 360, cv::Scalar::all(inside), cv::FILLED, cv::LINE_AA,
+              kShift);
 }
 
 // A gray image of one ellipse: `inside` grey within, `outside` around it.

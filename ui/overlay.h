@@ -12,10 +12,10 @@
 namespace dockring {
 
 struct OverlayLayers {
-  bool ellipse = true;   // fitted ellipse (green) with centre and axes
+  bool ellipse = true;     // fitted ellipse (green) with centre and axes
   bool chosenArcs = true;  // the arcs the ellipse was grouped from
-  bool allArcs = false;  // every arc of the frame
-  bool hud = true;       // the text lines
+  bool allArcs = false;    // every arc of the frame
+  bool hud = true;         // the text lines
 };
 
 // Colours of quarters I..IV as in the paper's fig. 9: white, yellow, red, green (BGR).

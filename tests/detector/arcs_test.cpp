@@ -90,8 +90,8 @@ TEST_CASE("arcs of drawn ellipses carry the class of the quarter they lie on") {
 TEST_CASE("end normals point outward for both polarities") {
   const Ellipse e{200, 150, 90, 60, 0.3};
   for (bool dark : {true, false}) {
-    const Extracted x = extract(dockring::test::ellipseImage({400, 300}, e, dark ? 30 : 220,
-                                                             dark ? 220 : 30));
+    const Extracted x =
+        extract(dockring::test::ellipseImage({400, 300}, e, dark ? 30 : 220, dark ? 220 : 30));
     REQUIRE(!x.arcs.arcs.empty());
     for (const auto& arc : x.arcs.arcs) {
       const Eigen::Vector2d c(e.x, e.y);

@@ -86,7 +86,8 @@ TEST_CASE("tiny, empty and odd images give no ellipse and no crash") {
   dockring::EllipseDetector detector;
   CHECK(detector.detect(cv::Mat(), DetectMode::All).ellipses.empty());
   CHECK(detector.detect(cv::Mat(1, 1, CV_8UC1, cv::Scalar(3)), DetectMode::All).ellipses.empty());
-  CHECK(detector.detect(cv::Mat(1, 5000, CV_8UC1, cv::Scalar(3)), DetectMode::All).ellipses.empty());
+  CHECK(
+      detector.detect(cv::Mat(1, 5000, CV_8UC1, cv::Scalar(3)), DetectMode::All).ellipses.empty());
   cv::Mat checker(200, 200, CV_8UC1);
   for (int y = 0; y < 200; ++y)
     for (int x = 0; x < 200; ++x) checker.at<uchar>(y, x) = ((x + y) % 2) * 255;

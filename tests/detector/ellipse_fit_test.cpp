@@ -9,7 +9,8 @@ using dockring::Ellipse;
 namespace {
 std::vector<Eigen::Vector2d> samplePoints(const Ellipse& e, double t0, double t1, int n) {
   std::vector<Eigen::Vector2d> pts;
-  for (int i = 0; i < n; ++i) pts.push_back(dockring::ellipsePoint(e, t0 + (t1 - t0) * i / (n - 1)));
+  for (int i = 0; i < n; ++i)
+    pts.push_back(dockring::ellipsePoint(e, t0 + (t1 - t0) * i / (n - 1)));
   return pts;
 }
 }  // namespace

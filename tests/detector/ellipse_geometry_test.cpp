@@ -19,7 +19,7 @@ void checkSame(const Ellipse& got, const Ellipse& want, double tol) {
 }
 }  // namespace
 
-TEST_CASE("canonicalEllipse makes a >= b and the angle lie in [0, pi)") {
+TEST_CASE("canonicalEllipse makes a >= b and puts the angle in 0..pi") {
   const Ellipse e = dockring::canonicalEllipse({10, 20, 3, 7, -0.25});
   CHECK(e.a == 7);
   CHECK(e.b == 3);
@@ -29,8 +29,8 @@ TEST_CASE("canonicalEllipse makes a >= b and the angle lie in [0, pi)") {
 TEST_CASE("conic round trip recovers random ellipses, circles and axis-aligned ones") {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Ellipse> cases = {{100, 50, 30, 30, 0},      // circle: angle undefined
-                                {10, 20, 40, 10, 0},       // axis-aligned, B = 0
+  std::vector<Ellipse> cases = {{100, 50, 30, 30, 0},        // circle: angle undefined
+                                {10, 20, 40, 10, 0},         // axis-aligned, B = 0
                                 {10, 20, 40, 10, M_PI / 2},  // axis-aligned, swapped
                                 {-5, 7, 12, 11.99, 1.0}};
   for (int i = 0; i < 200; ++i) {
@@ -79,7 +79,8 @@ TEST_CASE("ray distance is signed: positive inside, negative outside") {
 TEST_CASE("the outward normal is perpendicular to the tangent and points away") {
   const Ellipse e{5, 5, 30, 12, 0.4};
   for (double t = 0; t < 6.28; t += 0.3) {
-    const Eigen::Vector2d tangent = dockring::ellipsePoint(e, t + 1e-6) - dockring::ellipsePoint(e, t - 1e-6);
+    const Eigen::Vector2d tangent =
+        dockring::ellipsePoint(e, t + 1e-6) - dockring::ellipsePoint(e, t - 1e-6);
     const Eigen::Vector2d n = dockring::ellipseNormal(e, t);
     CHECK(std::abs(n.dot(tangent.normalized())) < 1e-6);
     CHECK(n.dot(dockring::ellipsePoint(e, t) - Eigen::Vector2d(e.x, e.y)) > 0);

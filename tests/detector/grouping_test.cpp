@@ -104,7 +104,7 @@ TEST_CASE("concentric ellipses: the inner arc and the outer arc fail the tangent
   cv::Mat img = dockring::test::ellipseImage({480, 360}, outer, 120, 220);
   dockring::test::fillEllipse(img, inner, 30);
   const Scene s = arcsOf(img);
-  const int i1 = longestArc(s.arcs, ArcQuadrant::I, 240, 180, 75);   // inner I
+  const int i1 = longestArc(s.arcs, ArcQuadrant::I, 240, 180, 75);    // inner I
   const int o2 = longestArc(s.arcs, ArcQuadrant::II, 240, 180, 400);  // outer II (longest)
   REQUIRE(i1 >= 0);
   REQUIRE(o2 >= 0);

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# dockring set-up: installs what a fresh Debian 12 machine lacks, builds, then
+#   ./setup.sh demo   runs the embedded default (a drawn docking ring, detected and annotated)
+#   ./setup.sh test   runs the whole test suite (ctest)
+# Run as root, or as a user who may use sudo, for the package step.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(build-essential cmake pkg-config
+  libopencv-dev libopencv-contrib-dev libeigen3-dev
+  nlohmann-json3-dev libcli11-dev catch2
+  libv4l-dev libaravis-dev libusb-1.0-0-dev aravis-tools-cli libglfw3-dev
+  ffmpeg xvfb xauth imagemagick)
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "setup: installing ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+  cmake --build build -j"$(nproc)"
+}
+
+case "${1:-}" in
+  demo)
+    install_packages
+    build
+    ./build/dockring demo --out dockring_demo.png
+    ;;
+  test)
+    install_packages
+    build
+    (cd build && ctest --output-on-failure -j"$(nproc)")
+    ;;
+  *)
+    echo "usage: $0 demo|test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,14 @@
+add_executable(app_tests
+  ../catch_main.cpp
+  config_file_test.cpp
+  detect_command_test.cpp
+)
+target_link_libraries(app_tests PRIVATE dockring_app Catch2::Catch2)
+target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR})
+catch_discover_tests(app_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The command line itself, end to end.
+add_test(NAME cli_no_such_image COMMAND dockring detect no_such_image.png)
+set_tests_properties(cli_no_such_image PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_demo COMMAND dockring demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo.png)
+add_test(NAME cli_help COMMAND dockring --help)

@@ -1,0 +1,43 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "app/config_file.h"
+
+TEST_CASE("the config round-trips every option") {
+  dockring::DetectorOptions o;
+  o.edges.cannyLow = 33;
+  o.refinement.enabled = false;
+  const nlohmann::json j = dockring::optionsToJson(o);
+  dockring::DetectorOptions back;
+  REQUIRE(dockring::applyConfig(j, &back).empty());
+  CHECK(back.edges.cannyLow == 33);
+  CHECK_FALSE(back.refinement.enabled);
+  CHECK(dockring::optionsToJson(back) == j);
+}
+
+TEST_CASE("unknown sections and keys, wrong types and bad values are named") {
+  dockring::DetectorOptions o;
+  CHECK(dockring::applyConfig({{"edgez", {}}}, &o).find("edgez") != std::string::npos);
+  CHECK(dockring::applyConfig({{"edges", {{"canny_lo", 3}}}}, &o).find("edges.canny_lo") !=
+        std::string::npos);
+  CHECK(dockring::applyConfig({{"arcs", {{"min_length", "long"}}}}, &o).find("arcs.min_length") !=
+        std::string::npos);
+  CHECK(dockring::applyConfig({{"arcs", {{"min_length", 1.5}}}}, &o).find("integer") !=
+        std::string::npos);
+  const std::string bad = dockring::applyConfig({{"edges", {{"canny_low", -4}}}}, &o);
+  CHECK(bad.find("edges.canny_low") != std::string::npos);
+  // Nothing was applied by the failed calls.
+  CHECK(o.edges.cannyLow == dockring::EdgeOptions{}.cannyLow);
+}
+
+TEST_CASE("a config file that is missing or not JSON is refused with its path") {
+  dockring::DetectorOptions o;
+  CHECK(dockring::loadConfigFile("/nonexistent/x.json", &o).find("/nonexistent/x.json") !=
+        std::string::npos);
+  const std::string path = "config_file_test_bad.json";
+  std::ofstream(path) << "{ not json";
+  const std::string problem = dockring::loadConfigFile(path, &o);
+  CHECK(problem.find(path) != std::string::npos);
+  CHECK(problem.find("not valid JSON") != std::string::npos);
+}

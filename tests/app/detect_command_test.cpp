@@ -1,0 +1,60 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/demo_scene.h"
+#include "app/detect_command.h"
+#include "detector/ellipse_geometry.h"
+
+namespace {
+std::vector<nlohmann::json> lines(const std::string& text) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+}  // namespace
+
+TEST_CASE("detect prints one JSON line per image in input order, errors included") {
+  const auto scene = dockring::drawDemoScene(640, 480, 3);
+  REQUIRE(cv::imwrite("detect_test_ring.png", scene.image));
+  std::ofstream("detect_test_corrupt.png") << "\x89PNG\r\n\x1a\n garbage";
+  dockring::DetectArgs args;
+  args.images = {"detect_test_ring.png", "detect_test_missing.png", "detect_test_corrupt.png",
+                 "detect_test_ring.png"};
+  std::ostringstream out, err;
+  CHECK(dockring::runDetect(args, out, err) == 1);
+  const auto j = lines(out.str());
+  REQUIRE(j.size() == 4);
+  CHECK(j[0]["image"] == "detect_test_ring.png");
+  CHECK(j[0]["width"] == 640);
+  CHECK(j[0]["height"] == 480);
+  REQUIRE(j[0]["ellipses"].size() == 1);
+  const auto& e = j[0]["ellipses"][0];
+  const dockring::Ellipse got{e["x"], e["y"], e["a"], e["b"], double(e["angle"]) * M_PI / 180};
+  CHECK(dockring::ellipseIoU(got, scene.ring) > 0.9);
+  CHECK(double(e["a"]) >= double(e["b"]));
+  CHECK(double(e["angle"]) >= 0);
+  CHECK(double(e["angle"]) < 180);
+  for (const char* stage : {"edges", "arcs", "grouping", "fit", "validate", "total"}) {
+    CHECK(j[0]["ms"].contains(stage));
+  }
+  CHECK(j[1]["error"] == "no such file");
+  CHECK(j[2]["error"].get<std::string>().find("cannot decode") != std::string::npos);
+  CHECK(j[3]["ellipses"] == j[0]["ellipses"]);
+}
+
+TEST_CASE("detect with a bad config exits 2 before any image") {
+  std::ofstream("detect_test_config.json") << R"({"edges": {"canny_low": "x"}})";
+  dockring::DetectArgs args;
+  args.config = "detect_test_config.json";
+  args.images = {"whatever.png"};
+  std::ostringstream out, err;
+  CHECK(dockring::runDetect(args, out, err) == 2);
+  CHECK(out.str().empty());
+  CHECK(err.str().find("edges.canny_low") != std::string::npos);
+}
