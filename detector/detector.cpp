@@ -33,6 +33,7 @@ Detection EllipseDetector::detect(const cv::Mat& image, DetectMode mode) {
   arcs_.arcs.clear();
   candidates_.clear();
   if (image.empty() || image.rows < 8 || image.cols < 8) return result;
+  mode_ = mode;
 
   auto t = Clock::now();
   detectEdges(image, options_.edges, &edges_);
@@ -92,8 +93,11 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
   c.arcScore = arcScore(arcs_.points, ranges_, e, options_.validation.inlierDistance);
   bool accepted = false;
   if (c.arcScore > options_.validation.minArcScore) {
-    const PerimeterSupport s = perimeterSupport(edges_, e, c.polarity, options_.validation);
-    const double minSupport = count == 2 ? options_.validation.minSupportTwoArcs : 0.0;
+    const double minSupport = count == 2                  ? options_.validation.minSupportTwoArcs
+                              : mode_ == DetectMode::Ring ? options_.selection.minSupportRing
+                                                          : options_.selection.minSupportAll;
+    const PerimeterSupport s =
+        perimeterSupport(edges_, e, c.polarity, options_.validation, minSupport);
     if (s.insideShare >= options_.validation.minInsideShare && s.support >= minSupport) {
       c.support = s.support;
       c.tightSupport = s.tightSupport;

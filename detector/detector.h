@@ -66,6 +66,7 @@ class EllipseDetector {
   void evaluateCandidates(StageTimes* ms);
 
   DetectorOptions options_;
+  DetectMode mode_ = DetectMode::Ring;  // of the detect() in progress
   EdgeMap edges_;
   ArcSet arcs_;
   GroupingScratch groupingScratch_;

@@ -37,13 +37,19 @@ double arcScore(const std::vector<cv::Point>& points,
 }
 
 PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
-                                  const ValidationOptions& o) {
+                                  const ValidationOptions& o, double stopBelow) {
   const int samples = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
   const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
   const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
   const double sign = static_cast<int>(polarity);
   int inside = 0, hits = 0, tightHits = 0;
   for (int k = 0; k < samples; ++k) {
+    // The best support still possible: every remaining sample inside and backed, or all outside.
+    const int left = samples - k;
+    if (stopBelow > 0 && k > 0 && (hits + left) < stopBelow * (inside + left) &&
+        (inside == 0 || hits < stopBelow * inside)) {
+      break;
+    }
     const double t = 2.0 * M_PI * k / samples;
     const double ct = std::cos(t), st = std::sin(t);
     const double px = e.x + e.a * ct * ca - e.b * st * sa;

@@ -44,8 +44,9 @@ struct PerimeterSupport {
   double insideShare = 0.0;   // share of perimeter samples inside the image
 };
 
-// Samples the perimeter about once per pixel and looks for backing edge pixels.
+// Samples the perimeter about once per pixel and looks for backing edge pixels. Stops early,
+// with a support below `stopBelow`, once that support can no longer be reached.
 PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
-                                  const ValidationOptions& options);
+                                  const ValidationOptions& options, double stopBelow = 0.0);
 
 }  // namespace dockring
