@@ -42,6 +42,14 @@ cv::Mat readImage(const std::string& path, std::string* error) {
   return image;
 }
 
+bool writeImageFile(const std::string& path, const cv::Mat& image) {
+  try {
+    return cv::imwrite(path, image);
+  } catch (const cv::Exception&) {
+    return false;
+  }
+}
+
 namespace {
 
 // Writes the image with every arc and the detections drawn; false when it cannot be written.
@@ -55,11 +63,7 @@ bool writeAnnotated(const std::string& dir, const std::string& imagePath, const 
   drawOverlay(d, arcs, layers, {}, &frame);
   const std::string out =
       (std::filesystem::path(dir) / std::filesystem::path(imagePath).stem()).string() + ".png";
-  try {
-    return cv::imwrite(out, frame);
-  } catch (const cv::Exception&) {
-    return false;
-  }
+  return writeImageFile(out, frame);
 }
 
 }  // namespace
@@ -72,6 +76,14 @@ int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
       err << "dockring detect: " << problem << "\n";
       return 2;
     }
+  }
+  if (args.printConfig) {
+    out << optionsToJson(options).dump(2) << "\n";
+    return 0;
+  }
+  if (args.images.empty()) {
+    err << "dockring detect: no images given (see --help)\n";
+    return 2;
   }
   EllipseDetector detector(options);
   const DetectMode mode = args.all ? DetectMode::All : DetectMode::Ring;

@@ -10,21 +10,27 @@
 namespace dockring {
 
 struct DetectArgs {
-  bool all = false;     // every ellipse instead of the docking ring
-  std::string config;   // optional JSON file of detector options
-  std::string drawDir;  // when set, an annotated PNG per image goes there
+  bool all = false;          // every ellipse instead of the docking ring
+  std::string config;        // optional JSON file of detector options
+  std::string drawDir;       // when set, an annotated PNG per image goes there
+  bool printConfig = false;  // print every option with its value instead of detecting
   std::vector<std::string> images;
 };
 
-// Images larger than this many pixels are refused before decoding (about 100 megapixels).
+// Images larger than this many pixels are refused (about 100 megapixels). The check follows the
+// decoding, whose memory OpenCV's own pixel limit bounds.
 constexpr long long kMaxImagePixels = 100LL * 1000 * 1000;
 
 // Reads an image for detection; on failure returns an empty Mat and sets `error` to the reason.
 cv::Mat readImage(const std::string& path, std::string* error);
 
-// Runs the detector over args.images, writing one JSON line each to `out` (an error line for an
+// Writes `image` to `path` (format from the extension); false when it cannot be written.
+bool writeImageFile(const std::string& path, const cv::Mat& image);
+
+// With args.printConfig, prints the options (after args.config) as JSON. Otherwise runs the
+// detector over args.images, writing one JSON line each to `out` (an error line for an
 // unreadable image) and problems with the arguments to `err`. Returns the exit code: 0, 1 when
-// any image failed, 2 for a bad config.
+// any image failed, 2 for a bad config or no images.
 int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err);
 
 }  // namespace dockring

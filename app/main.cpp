@@ -3,14 +3,12 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
-#include "app/config_file.h"
 #include "app/demo_scene.h"
 #include "app/detect_command.h"
 #include "app/detection_json.h"
 #include "app/eval_command.h"
+#include "ui/overlay.h"
 
 namespace {
 
@@ -23,17 +21,10 @@ int runDemo(const std::string& outPath) {
       << dockring::detectionToJson("<demo scene>", scene.image.cols, scene.image.rows, d).dump()
       << "\n";
   cv::Mat annotated = scene.image.clone();
-  for (const auto& e : d.ellipses) {
-    const cv::RotatedRect box(cv::Point2f(e.ellipse.x, e.ellipse.y),
-                              cv::Size2f(2 * e.ellipse.a, 2 * e.ellipse.b),
-                              e.ellipse.angleRad * 180.0 / M_PI);
-    cv::ellipse(annotated, box, cv::Scalar(0, 255, 0), 2, cv::LINE_AA);
-  }
-  bool written = false;
-  try {
-    written = cv::imwrite(outPath, annotated);
-  } catch (const cv::Exception&) {
-  }
+  dockring::OverlayLayers layers;
+  layers.hud = false;
+  dockring::drawOverlay(d, detector.arcs(), layers, {}, &annotated);
+  const bool written = dockring::writeImageFile(outPath, annotated);
   if (!written) {
     std::cerr << "dockring: cannot write " << outPath << "\n";
     return 1;
@@ -50,14 +41,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   dockring::DetectArgs detectArgs;
-  bool printConfig = false;
   auto* detect =
       app.add_subcommand("detect", "Detect the docking ring (or all ellipses) in images");
   detect->add_flag("--all", detectArgs.all, "Report every ellipse of either polarity, best first");
   detect->add_option("--config", detectArgs.config, "JSON file of detector options");
   detect->add_option("--draw", detectArgs.drawDir, "Folder for annotated PNGs (all arcs drawn)")
       ->check(CLI::ExistingDirectory);
-  detect->add_flag("--print-config", printConfig, "Print every option with its value and exit");
+  detect->add_flag("--print-config", detectArgs.printConfig,
+                   "Print every option with its value and exit");
   detect->add_option("images", detectArgs.images, "Image files");
 
   std::string demoOut = "dockring_demo.png";
@@ -78,24 +69,6 @@ int main(int argc, char** argv) {
 
   if (*eval) return dockring::runEval(evalArgs, std::cout, std::cerr);
 
-  if (*detect) {
-    if (printConfig) {
-      dockring::DetectorOptions options;
-      if (!detectArgs.config.empty()) {
-        const std::string problem = dockring::loadConfigFile(detectArgs.config, &options);
-        if (!problem.empty()) {
-          std::cerr << "dockring detect: " << problem << "\n";
-          return 2;
-        }
-      }
-      std::cout << dockring::optionsToJson(options).dump(2) << "\n";
-      return 0;
-    }
-    if (detectArgs.images.empty()) {
-      std::cerr << "dockring detect: no images given (see --help)\n";
-      return 2;
-    }
-    return dockring::runDetect(detectArgs, std::cout, std::cerr);
-  }
+  if (*detect) return dockring::runDetect(detectArgs, std::cout, std::cerr);
   return runDemo(demoOut);
 }

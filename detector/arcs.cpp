@@ -169,7 +169,7 @@ void extractArcs(const EdgeMap& edges, const ArcOptions& options, ArcSet* out) {
   for (int y = 0; y < labels.rows; ++y) {
     for (int x = 0; x < labels.cols; ++x) {
       const uchar label = labels.ptr<uchar>(y)[x];
-      if (label == 0 || label == 255) continue;
+      if (label == 0) continue;
       collectComponent(&labels, {x, y}, label, &out->stack, &out->component);
       if (static_cast<int>(out->component.size()) < options.minLength) continue;
       const int q = label - 1;

@@ -101,7 +101,7 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
     if (s.insideShare >= options_.validation.minInsideShare && s.support >= minSupport) {
       c.support = s.support;
       c.tightSupport = s.tightSupport;
-      c.quality = c.arcScore * 0.5 * (c.support + c.tightSupport);
+      c.quality = candidateQuality(c.arcScore, c.support, c.tightSupport);
       for (int k = 0; k < count; ++k) c.arcs[k] = ids[k];
       c.arcCount = count;
       candidates_.push_back(c);

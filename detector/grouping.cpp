@@ -141,9 +141,7 @@ bool tangentConstraint(const Arc& first, const Arc& second, double tol, double s
 }
 
 bool pairCentre(const ArcSet& arcs, const Arc& first, const Arc& second, int samples,
-                Eigen::Vector2d* centre) {
-  std::vector<Eigen::Vector2d> mids;
-  mids.reserve(samples);
+                std::vector<Eigen::Vector2d>* mids, Eigen::Vector2d* centre) {
   const Eigen::Vector2d& farFirst = farEnd(first, second.mid);
   const Eigen::Vector2d& farSecond = farEnd(second, first.mid);
   // The paper's two directions (an arc's end to the other's middle), and the chord joining the
@@ -156,7 +154,7 @@ bool pairCentre(const ArcSet& arcs, const Arc& first, const Arc& second, int sam
   int lines = 0;
   for (const Eigen::Vector2d& d : dirs) {
     Eigen::Vector2d p, dir;
-    if (!midpointLine(arcs.points, first, second, d, samples, &mids, &p, &dir)) continue;
+    if (!midpointLine(arcs.points, first, second, d, samples, mids, &p, &dir)) continue;
     const Eigen::Vector2d n(-dir.y(), dir.x());
     normal += n * n.transpose();
     rhs += n * n.dot(p);
@@ -183,7 +181,9 @@ void collectPairs(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch*
         if (!tangentConstraint(a, b, o.tangentTolerance, o.tangentSlope)) continue;
         ArcPair pair{i, j, {}};
         --budget;
-        if (pairCentre(arcs, a, b, o.chordSamples, &pair.centre)) s->pairs[q].push_back(pair);
+        if (pairCentre(arcs, a, b, o.chordSamples, &s->midpoints, &pair.centre)) {
+          s->pairs[q].push_back(pair);
+        }
       }
     }
   }

@@ -61,8 +61,9 @@ bool tangentConstraint(const Arc& first, const Arc& second, double tolerance, do
 
 // Ellipse centre from two arcs of one ellipse: midpoints of chords parallel to P^end_i P^M_j lie
 // on a line through the centre, and so do those of a second direction; their intersection.
+// `midpoints` is scratch, reused between calls.
 bool pairCentre(const ArcSet& arcs, const Arc& first, const Arc& second, int samples,
-                Eigen::Vector2d* centre);
+                std::vector<Eigen::Vector2d>* midpoints, Eigen::Vector2d* centre);
 
 // Scratch buffers of findTriplets, reused between frames.
 struct GroupingScratch {

@@ -47,7 +47,6 @@ void gatherSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
                    const ValidationOptions& o, std::vector<Eigen::Vector2d>* points) {
   const int samples = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
   const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
-  const double sign = static_cast<int>(polarity);
   int lastX = -1, lastY = -1;
   for (int k = 0; k < samples; ++k) {
     const double t = 2.0 * M_PI * k / samples;
@@ -60,9 +59,7 @@ void gatherSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
     for (int dy = -r; dy <= r; ++dy) {
       for (int dx = -r; dx <= r; ++dx) {
         const int x = ix + dx, y = iy + dy;
-        if (!edges.edges.at<uchar>(y, x)) continue;
-        const double gx = edges.dx.at<short>(y, x), gy = edges.dy.at<short>(y, x);
-        if (sign * (gx * n.x() + gy * n.y()) < o.supportCosine * std::hypot(gx, gy)) continue;
+        if (!backsPerimeter(edges, x, y, n.x(), n.y(), polarity, o.supportCosine)) continue;
         const double d2 = std::pow(x - p.x(), 2) + std::pow(y - p.y(), 2);
         if (d2 < best) {
           best = d2;
@@ -92,7 +89,7 @@ void refineEllipse(const EdgeMap& edges, const ValidationOptions& validation,
     d->ellipse = refit;
     d->support = s.support;
     d->tightSupport = s.tightSupport;
-    d->quality = d->arcScore * 0.5 * (d->support + d->tightSupport);
+    d->quality = candidateQuality(d->arcScore, d->support, d->tightSupport);
   }
 }
 

@@ -38,6 +38,11 @@ struct DetectedEllipse {
   int arcCount = 0;
 };
 
+// The ranking quality of a candidate from its evidence.
+inline double candidateQuality(double arcScore, double support, double tightSupport) {
+  return arcScore * 0.5 * (support + tightSupport);
+}
+
 // True when the two ellipses overlap by at least `iou` (a quick centre test first).
 bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou);
 

@@ -41,7 +41,6 @@ PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polari
   const int samples = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
   const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
   const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
-  const double sign = static_cast<int>(polarity);
   int inside = 0, hits = 0, tightHits = 0;
   for (int k = 0; k < samples; ++k) {
     // The best support still possible: every remaining sample inside and backed, or all outside.
@@ -61,9 +60,7 @@ PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polari
     const double nx = nu * ca - nv * sa, ny = nu * sa + nv * ca;
     const double nlen = std::hypot(nx, ny);
     auto backs = [&](int x, int y) {
-      if (!edges.edges.ptr<uchar>(y)[x]) return false;
-      const double gx = edges.dx.ptr<short>(y)[x], gy = edges.dy.ptr<short>(y)[x];
-      return sign * (gx * nx + gy * ny) >= o.supportCosine * std::hypot(gx, gy) * nlen;
+      return backsPerimeter(edges, x, y, nx / nlen, ny / nlen, polarity, o.supportCosine);
     };
     if (backs(ix, iy)) {
       ++hits;

@@ -3,6 +3,7 @@
 // share of the whole perimeter where an edge pixel with a matching gradient lies.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +38,15 @@ struct ValidationOptions {
 double arcScore(const std::vector<cv::Point>& points,
                 const std::vector<std::pair<int, int>>& ranges, const Ellipse& e,
                 double inlierDistance);
+
+// True when edge pixel (x, y) backs a perimeter point of outward unit normal `normal`: it is an
+// edge pixel whose gradient, signed by the polarity, lies within acos(cosine) of the normal.
+inline bool backsPerimeter(const EdgeMap& edges, int x, int y, double nx, double ny,
+                           Polarity polarity, double cosine) {
+  if (!edges.edges.ptr<uchar>(y)[x]) return false;
+  const double gx = edges.dx.ptr<short>(y)[x], gy = edges.dy.ptr<short>(y)[x];
+  return static_cast<int>(polarity) * (gx * nx + gy * ny) >= cosine * std::hypot(gx, gy);
+}
 
 struct PerimeterSupport {
   double support = 0.0;       // share of in-image perimeter samples backed by an edge pixel

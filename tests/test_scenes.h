@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "detector/arcs.h"
+#include "detector/edges.h"
 #include "detector/ellipse_geometry.h"
 
 namespace dockring::test {
@@ -51,6 +53,19 @@ inline Ellipse randomEllipse(std::mt19937& rng, cv::Size size, double minB, doub
   e.x = e.a + 4 + (size.width - 2 * e.a - 8) * u(rng);
   e.y = e.a + 4 + (size.height - 2 * e.a - 8) * u(rng);
   return e;
+}
+
+// Edges and arcs of an image, with default options.
+struct EdgesAndArcs {
+  EdgeMap edges;
+  ArcSet arcs;
+};
+
+inline EdgesAndArcs edgesAndArcs(const cv::Mat& img) {
+  EdgesAndArcs x;
+  detectEdges(img, {}, &x.edges);
+  extractArcs(x.edges, {}, &x.arcs);
+  return x;
 }
 
 }  // namespace dockring::test

@@ -22,18 +22,6 @@ ArcQuadrant trueQuarter(const Ellipse& e, const Eigen::Vector2d& p) {
   return static_cast<ArcQuadrant>(dockring::gradientQuadrant(nx > 0 ? 1 : -1, ny > 0 ? 1 : -1));
 }
 
-struct Extracted {
-  dockring::EdgeMap edges;
-  dockring::ArcSet arcs;
-};
-
-Extracted extract(const cv::Mat& img) {
-  Extracted x;
-  dockring::detectEdges(img, {}, &x.edges);
-  dockring::extractArcs(x.edges, {}, &x.arcs);
-  return x;
-}
-
 }  // namespace
 
 TEST_CASE("eq. 1: gradient quadrants by the signs of dx and dy") {
@@ -74,7 +62,7 @@ TEST_CASE("arcs of drawn ellipses carry the class of the quarter they lie on") {
     const Ellipse e = dockring::test::randomEllipse(rng, size, 12, 130, 0.3);
     const bool dark = i % 2 == 0;
     const cv::Mat img = dockring::test::ellipseImage(size, e, dark ? 40 : 200, dark ? 200 : 40);
-    const Extracted x = extract(img);
+    const auto x = dockring::test::edgesAndArcs(img);
     INFO("ellipse " << i << ": " << e.x << "," << e.y << " a " << e.a << " b " << e.b);
     int seen[4] = {0, 0, 0, 0};
     for (const auto& arc : x.arcs.arcs) {
@@ -90,8 +78,8 @@ TEST_CASE("arcs of drawn ellipses carry the class of the quarter they lie on") {
 TEST_CASE("end normals point outward for both polarities") {
   const Ellipse e{200, 150, 90, 60, 0.3};
   for (bool dark : {true, false}) {
-    const Extracted x =
-        extract(dockring::test::ellipseImage({400, 300}, e, dark ? 30 : 220, dark ? 220 : 30));
+    const auto x = dockring::test::edgesAndArcs(
+        dockring::test::ellipseImage({400, 300}, e, dark ? 30 : 220, dark ? 220 : 30));
     REQUIRE(!x.arcs.arcs.empty());
     for (const auto& arc : x.arcs.arcs) {
       const Eigen::Vector2d c(e.x, e.y);
@@ -106,7 +94,7 @@ TEST_CASE("straight edges and corners give no arcs") {
   cv::rectangle(img, {50, 60}, {300, 240}, cv::Scalar(200), cv::FILLED);
   const std::vector<cv::Point> triangle = {{320, 40}, {390, 260}, {250, 200}};
   cv::fillConvexPoly(img, triangle, cv::Scalar(220), cv::LINE_AA);
-  const Extracted x = extract(img);
+  const auto x = dockring::test::edgesAndArcs(img);
   const dockring::ArcOptions o;
   for (const auto& arc : x.arcs.arcs) {
     // Whatever survives is a short piece at a corner, never one of the long straight edges.
@@ -116,7 +104,8 @@ TEST_CASE("straight edges and corners give no arcs") {
 }
 
 TEST_CASE("arcs shorter than T_p are dropped") {
-  const Extracted x = extract(dockring::test::ellipseImage({100, 100}, {50, 50, 3, 3, 0}, 30, 220));
+  const auto x = dockring::test::edgesAndArcs(
+      dockring::test::ellipseImage({100, 100}, {50, 50, 3, 3, 0}, 30, 220));
   CHECK(x.arcs.arcs.empty());
 }
 

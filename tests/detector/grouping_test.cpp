@@ -12,18 +12,6 @@ using dockring::Ellipse;
 
 namespace {
 
-struct Scene {
-  dockring::EdgeMap edges;
-  dockring::ArcSet arcs;
-};
-
-Scene arcsOf(const cv::Mat& img) {
-  Scene s;
-  dockring::detectEdges(img, {}, &s.edges);
-  dockring::extractArcs(s.edges, {}, &s.arcs);
-  return s;
-}
-
 // Longest arc of quarter q whose middle lies within `radius` of (x, y).
 int longestArc(const dockring::ArcSet& set, ArcQuadrant q, double x, double y, double radius) {
   int best = -1;
@@ -50,7 +38,8 @@ TEST_CASE("arcs of one ellipse pass eqs. 5 and 6; chord centres: median within 1
   std::vector<double> errors;
   for (int i = 0; i < 30; ++i) {
     const Ellipse e = dockring::test::randomEllipse(rng, {480, 360}, 25, 160, 0.4);
-    const Scene s = arcsOf(dockring::test::ellipseImage({480, 360}, e, 40, 200));
+    const auto s =
+        dockring::test::edgesAndArcs(dockring::test::ellipseImage({480, 360}, e, 40, 200));
     INFO("ellipse " << i << ": " << e.x << "," << e.y << " a " << e.a << " b " << e.b << " angle "
                     << e.angleRad);
     int ids[4];
@@ -64,7 +53,8 @@ TEST_CASE("arcs of one ellipse pass eqs. 5 and 6; chord centres: median within 1
       CHECK(dockring::positionConstraint(first, second, o.positionTolerance));
       CHECK(dockring::tangentConstraint(first, second, o.tangentTolerance, o.tangentSlope));
       Eigen::Vector2d c;
-      REQUIRE(dockring::pairCentre(s.arcs, first, second, o.chordSamples, &c));
+      std::vector<Eigen::Vector2d> mids;
+      REQUIRE(dockring::pairCentre(s.arcs, first, second, o.chordSamples, &mids, &c));
       errors.push_back((c - Eigen::Vector2d(e.x, e.y)).norm());
       CHECK(errors.back() < 2.5);
     }
@@ -83,7 +73,7 @@ TEST_CASE("arcs of two different ellipses fail the pair constraints or the centr
     e2.x += 320;
     cv::Mat img = dockring::test::ellipseImage({640, 360}, e1, 40, 200);
     dockring::test::fillEllipse(img, e2, 40);
-    const Scene s = arcsOf(img);
+    const auto s = dockring::test::edgesAndArcs(img);
     dockring::GroupingScratch scratch;
     std::vector<dockring::ArcTriplet> triplets;
     dockring::findTriplets(s.arcs, o, &scratch, &triplets);
@@ -103,7 +93,7 @@ TEST_CASE("concentric ellipses: the inner arc and the outer arc fail the tangent
   const Ellipse inner{240, 180, 60, 45, 0.2}, outer{240, 180, 110, 85, 0.2};
   cv::Mat img = dockring::test::ellipseImage({480, 360}, outer, 120, 220);
   dockring::test::fillEllipse(img, inner, 30);
-  const Scene s = arcsOf(img);
+  const auto s = dockring::test::edgesAndArcs(img);
   const int i1 = longestArc(s.arcs, ArcQuadrant::I, 240, 180, 75);    // inner I
   const int o2 = longestArc(s.arcs, ArcQuadrant::II, 240, 180, 400);  // outer II (longest)
   REQUIRE(i1 >= 0);
@@ -117,7 +107,7 @@ TEST_CASE("concentric ellipses: the inner arc and the outer arc fail the tangent
 TEST_CASE("grouping is bounded on clutter") {
   cv::Mat img(360, 480, CV_8UC1, cv::Scalar(100));
   dockring::test::addNoise(img, 60, 5);
-  const Scene s = arcsOf(img);
+  const auto s = dockring::test::edgesAndArcs(img);
   dockring::GroupingOptions o;
   o.maxTriplets = 50;
   dockring::GroupingScratch scratch;
