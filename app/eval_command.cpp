@@ -20,8 +20,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // Detections by image file name (the last path component), each list best first.
-bool readDetections(const std::string& path, std::map<std::string, std::vector<Ellipse>>* out,
-                    std::string* error) {
+struct DetectionsFile {
+  std::map<std::string, std::vector<Ellipse>> byImage;
+  std::vector<double> totalMs;  // ms.total of each line that has one
+};
+
+bool readDetections(const std::string& path, DetectionsFile* file, std::string* error) {
+  auto* out = &file->byImage;
   std::ifstream in(path);
   if (!in) {
     *error = path + ": cannot open the detections file";
@@ -36,6 +41,9 @@ bool readDetections(const std::string& path, std::map<std::string, std::vector<E
       const auto j = nlohmann::json::parse(line);
       const std::string name = fs::path(j.at("image").get<std::string>()).filename().string();
       auto& list = (*out)[name];
+      if (j.contains("ms") && j["ms"].contains("total")) {
+        file->totalMs.push_back(j["ms"]["total"].get<double>());
+      }
       if (j.contains("ellipses")) {
         for (const auto& e : j.at("ellipses")) {
           list.push_back(Ellipse{e.at("x").get<double>(), e.at("y").get<double>(),
@@ -51,8 +59,15 @@ bool readDetections(const std::string& path, std::map<std::string, std::vector<E
   return true;
 }
 
-int evalDataset(const EvalArgs& args, const std::map<std::string, std::vector<Ellipse>>& dets,
-                std::ostream& out, std::ostream& err) {
+double mean(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return v.empty() ? 0.0 : sum / v.size();
+}
+
+int evalDataset(const EvalArgs& args, const DetectionsFile& file, std::ostream& out,
+                std::ostream& err) {
+  const auto& dets = file.byImage;
   DatasetKind kind;
   if (!parseDatasetKind(args.dataset, &kind)) {
     err << "dockring eval: unknown data set '" << args.dataset
@@ -81,14 +96,16 @@ int evalDataset(const EvalArgs& args, const std::map<std::string, std::vector<El
                                   {"true_positives", total.truePositives},
                                   {"precision", total.precision()},
                                   {"recall", total.recall()},
-                                  {"f_measure", total.fMeasure()}}
+                                  {"f_measure", total.fMeasure()},
+                                  {"mean_total_ms", mean(file.totalMs)}}
                .dump()
         << "\n";
   } else {
     out << args.dataset << ": " << set.size() << " images, " << total.truths << " ellipses, "
         << total.detections << " detections, " << total.truePositives << " right (IoU >= 0.8)\n"
         << "precision " << total.precision() << "  recall " << total.recall() << "  F "
-        << total.fMeasure() << "\n";
+        << total.fMeasure() << "\n"
+        << "mean detection time " << mean(file.totalMs) << " ms per image (ms.total)\n";
     if (missing > 0) out << "warning: " << missing << " images have no detections line\n";
   }
   return 0;
@@ -101,13 +118,14 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
     err << "dockring eval: give --detections and either --truth or --dataset NAME DIR\n";
     return 2;
   }
-  std::map<std::string, std::vector<Ellipse>> dets;
+  DetectionsFile file;
   std::string error;
-  if (!readDetections(args.detections, &dets, &error)) {
+  if (!readDetections(args.detections, &file, &error)) {
     err << "dockring eval: " << error << "\n";
     return 2;
   }
-  if (!args.dataset.empty()) return evalDataset(args, dets, out, err);
+  if (!args.dataset.empty()) return evalDataset(args, file, out, err);
+  const auto& dets = file.byImage;
 
   const auto truth = readTruthJsonl(args.truth, &error);
   if (!error.empty()) {
@@ -125,9 +143,12 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
   }
   const SequenceMetrics m = summarizeSequence(frames);
   if (args.json) {
-    out << sequenceMetricsToJson(m).dump() << "\n";
+    auto j = sequenceMetricsToJson(m);
+    j["mean_total_ms"] = mean(file.totalMs);
+    out << j.dump() << "\n";
   } else {
-    out << formatSequenceMetrics(m);
+    out << formatSequenceMetrics(m) << "mean detection time " << mean(file.totalMs)
+        << " ms per frame (ms.total)\n";
   }
   if (!args.plot.empty()) {
     if (!plotSequence(frames, args.plot, &error)) {

@@ -2,6 +2,7 @@ add_executable(app_tests
   ../catch_main.cpp
   config_file_test.cpp
   detect_command_test.cpp
+  eval_command_test.cpp
 )
 target_link_libraries(app_tests PRIVATE dockring_app Catch2::Catch2)
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR})
