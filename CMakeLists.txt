@@ -18,13 +18,16 @@ if(DOCKRING_SANITIZE)
   add_link_options(-fsanitize=${DOCKRING_SANITIZE})
 endif()
 
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio
+  OPTIONAL_COMPONENTS ximgproc)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(detector)
 add_subdirectory(eval)
+add_subdirectory(synth)
+add_subdirectory(bench)
 add_subdirectory(ui)
 add_subdirectory(app)
 

@@ -4,10 +4,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/bench_command.h"
 #include "app/demo_scene.h"
 #include "app/detect_command.h"
 #include "app/detection_json.h"
 #include "app/eval_command.h"
+#include "app/synth_command.h"
 #include "ui/overlay.h"
 
 namespace {
@@ -65,7 +67,45 @@ int main(int argc, char** argv) {
   eval->add_option("--plot", evalArgs.plot, "PNG: found rate by ring size, centre error by frame");
   eval->add_flag("--json", evalArgs.json, "Print the metrics as one JSON object");
 
+  dockring::SynthArgs synthArgs;
+  std::string synthSize = "640x480";
+  auto* synth = app.add_subcommand("synth", "Render a simulated docking approach with exact truth");
+  synth->add_option("--out", synthArgs.outDir, "Folder for NNNN.png and truth.jsonl")->required();
+  synth->add_option("--frames", synthArgs.approach.frames, "Frames, negatives included")
+      ->check(CLI::Range(1, 100000));
+  synth->add_option("--seed", synthArgs.approach.seed, "Seed: the same seed, the same frames");
+  synth->add_option("--size", synthSize, "Frame size WxH");
+  synth->add_option("--negatives", synthArgs.approach.negatives, "Frames without the ring")
+      ->check(CLI::NonNegativeNumber);
+  synth->add_option("--mp4", synthArgs.mp4, "Also write the sequence as an H.264 MP4");
+
+  dockring::BenchArgs benchArgs;
+  auto* bench = app.add_subcommand("bench", "Time the stages beside cv::Canny and EDCircles");
+  bench->add_option("images", benchArgs.images, "Images to time");
+  bench->add_option("--synth", benchArgs.synthFrames, "Synth frames per --size")
+      ->check(CLI::Range(1, 100000));
+  bench->add_option("--size", benchArgs.sizes, "WxH of the synth frames (repeatable)");
+  bench->add_option("--reps", benchArgs.repetitions, "Repetitions per frame (median kept)")
+      ->check(CLI::Range(1, 1000));
+  bench->add_flag("--all", benchArgs.all, "Time the all-ellipses mode");
+  bench->add_option("--md", benchArgs.markdown, "Also write the markdown report here");
+  bench->add_option("--json", benchArgs.json, "Also write the JSON report here");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*bench) return dockring::runBench(benchArgs, std::cout, std::cerr);
+
+  if (*synth) {
+    if (!dockring::parseSize(synthSize, &synthArgs.approach.width, &synthArgs.approach.height)) {
+      std::cerr << "dockring synth: --size " << synthSize << ": expected WxH, 16..8192 each\n";
+      return 2;
+    }
+    if (synthArgs.approach.negatives > synthArgs.approach.frames) {
+      std::cerr << "dockring synth: --negatives exceeds --frames\n";
+      return 2;
+    }
+    return dockring::runSynth(synthArgs, std::cout, std::cerr);
+  }
 
   if (*eval) return dockring::runEval(evalArgs, std::cout, std::cerr);
 

@@ -3,6 +3,7 @@ add_executable(app_tests
   config_file_test.cpp
   detect_command_test.cpp
   eval_command_test.cpp
+  synth_command_test.cpp
 )
 target_link_libraries(app_tests PRIVATE dockring_app Catch2::Catch2)
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -13,3 +14,4 @@ add_test(NAME cli_no_such_image COMMAND dockring detect no_such_image.png)
 set_tests_properties(cli_no_such_image PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_demo COMMAND dockring demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo.png)
 add_test(NAME cli_help COMMAND dockring --help)
+add_test(NAME cli_bench_smoke COMMAND dockring bench --synth 2 --size 160x120 --reps 1)

@@ -1,0 +1,80 @@
+#include "app/bench_command.h"
+
+#include <fstream>
+#include <ostream>
+
+#include <opencv2/core/utility.hpp>
+
+#include "app/detect_command.h"
+#include "app/synth_command.h"
+#include "bench/stage_bench.h"
+#include "synth/synth_sequence.h"
+
+namespace dockring {
+
+namespace {
+
+bool loadFrames(const BenchArgs& args, std::vector<cv::Mat>* frames, std::ostream& err) {
+  for (const std::string& path : args.images) {
+    std::string error;
+    cv::Mat img = readImage(path, &error);
+    if (img.empty()) {
+      err << "dockring bench: " << path << ": " << error << "\n";
+      return false;
+    }
+    frames->push_back(img);
+  }
+  for (const std::string& size : args.sizes) {
+    ApproachOptions o;
+    if (!parseSize(size, &o.width, &o.height)) {
+      err << "dockring bench: --size " << size << ": expected WxH, 16..8192 each\n";
+      return false;
+    }
+    o.frames = args.synthFrames;
+    o.negatives = args.synthFrames / 6;
+    const SynthSequence sequence(o);
+    for (int i = 0; i < sequence.size(); ++i) frames->push_back(sequence.frame(i).image);
+  }
+  if (frames->empty()) {
+    err << "dockring bench: no frames: give images, or --synth N with --size WxH\n";
+    return false;
+  }
+  return true;
+}
+
+bool writeText(const std::string& path, const std::string& text, std::ostream& err) {
+  std::ofstream f(path);
+  f << text;
+  f.flush();
+  if (!f) err << "dockring bench: cannot write " << path << "\n";
+  return static_cast<bool>(f);
+}
+
+}  // namespace
+
+int runBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
+  if (args.synthFrames > 0 && args.sizes.empty()) {
+    err << "dockring bench: --synth needs at least one --size WxH\n";
+    return 2;
+  }
+  std::vector<cv::Mat> frames;
+  if (!loadFrames(args, &frames, err)) return 2;
+  BenchOptions o;
+  o.repetitions = args.repetitions;
+  o.mode = args.all ? DetectMode::All : DetectMode::Ring;
+  // Single thread for detector and baselines alike: the figures compare algorithms, not pools.
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(1);
+  const auto summary = summarizeBySize(timeFrames(frames, o));
+  cv::setNumThreads(threads);
+  const std::string md = benchMarkdown(summary, o);
+  out << md;
+  if (!edCirclesAvailable()) out << "(EDCircles not compiled in: OpenCV contrib not found)\n";
+  if (!args.markdown.empty() && !writeText(args.markdown, md, err)) return 2;
+  if (!args.json.empty() && !writeText(args.json, benchJson(summary, o).dump(2) + "\n", err)) {
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace dockring

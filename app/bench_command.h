@@ -1,0 +1,24 @@
+// `dockring bench`: the benchmark command (not a test): stage timings against cv::Canny and
+// EDCircles on the same frames.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace dockring {
+
+struct BenchArgs {
+  std::vector<std::string> images;  // images to time, or:
+  int synthFrames = 0;              // this many synth frames per size
+  std::vector<std::string> sizes;   // WxH of the synth frames
+  int repetitions = 5;
+  bool all = false;      // time the all-ellipses mode
+  std::string markdown;  // optional report files
+  std::string json;
+};
+
+// Prints the markdown report; returns 0, or 2 with a one-line error.
+int runBench(const BenchArgs& args, std::ostream& out, std::ostream& err);
+
+}  // namespace dockring

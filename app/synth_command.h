@@ -1,0 +1,24 @@
+// `dockring synth`: renders a simulated docking approach with exact truth.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "synth/approach.h"
+
+namespace dockring {
+
+struct SynthArgs {
+  std::string outDir;        // PNG frames and truth.jsonl go here (created if missing)
+  std::string mp4;           // optional: the sequence as an H.264 MP4 too
+  ApproachOptions approach;  // frames, negatives, seed, size
+};
+
+// Parses "WxH" (both 16..8192); false otherwise.
+bool parseSize(const std::string& text, int* width, int* height);
+
+// Writes DIR/NNNN.png, DIR/truth.jsonl and the MP4; returns 0, or 1 with a one-line error when
+// an output cannot be written (checked before any frame is rendered).
+int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err);
+
+}  // namespace dockring

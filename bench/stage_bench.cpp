@@ -1,0 +1,176 @@
+#include "bench/stage_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include <opencv2/imgproc.hpp>
+#ifdef DOCKRING_HAVE_XIMGPROC
+#include <opencv2/ximgproc/edge_drawing.hpp>
+#endif
+
+namespace dockring {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+double quantile95(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<size_t>(0.95 * v.size()))];
+}
+
+template <typename F>
+double timeMs(F&& f) {
+  const auto t = Clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+const char* const kRows[] = {"edges",  "arcs",  "grouping", "fit",      "validate",
+                             "refine", "total", "canny",    "edcircles"};
+
+}  // namespace
+
+bool edCirclesAvailable() {
+#ifdef DOCKRING_HAVE_XIMGPROC
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames, const BenchOptions& o) {
+  EllipseDetector detector(o.detector);
+  std::vector<FrameTimes> out;
+  cv::Mat gray, edges;
+#ifdef DOCKRING_HAVE_XIMGPROC
+  cv::Ptr<cv::ximgproc::EdgeDrawing> ed = cv::ximgproc::createEdgeDrawing();
+  std::vector<cv::Vec6d> ellipses;
+#endif
+  for (const cv::Mat& frame : frames) {
+    if (frame.channels() == 3) {
+      cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
+    } else {
+      gray = frame;
+    }
+    std::map<std::string, std::vector<double>> samples;
+    detector.detect(gray, o.mode);  // warm the buffers for this size
+    for (int r = 0; r < o.repetitions; ++r) {
+      const StageTimes t = detector.detect(gray, o.mode).ms;
+      samples["edges"].push_back(t.edges);
+      samples["arcs"].push_back(t.arcs);
+      samples["grouping"].push_back(t.grouping);
+      samples["fit"].push_back(t.fit);
+      samples["validate"].push_back(t.validate);
+      samples["refine"].push_back(t.refine);
+      samples["total"].push_back(t.total);
+      samples["canny"].push_back(timeMs([&] {
+        cv::Canny(gray, edges, o.detector.edges.cannyLow, o.detector.edges.cannyHigh, 3, true);
+      }));
+#ifdef DOCKRING_HAVE_XIMGPROC
+      samples["edcircles"].push_back(timeMs([&] {
+        ed->detectEdges(gray);
+        ed->detectEllipses(ellipses);
+      }));
+#endif
+    }
+    FrameTimes ft;
+    ft.size = gray.size();
+    for (auto& [name, v] : samples) ft.ms[name] = median(v);
+    out.push_back(ft);
+  }
+  return out;
+}
+
+std::vector<SizeSummary> summarizeBySize(const std::vector<FrameTimes>& times) {
+  std::map<std::pair<int, int>, std::vector<const FrameTimes*>> bySize;
+  for (const auto& t : times) bySize[{t.size.width, t.size.height}].push_back(&t);
+  std::vector<SizeSummary> out;
+  for (const auto& [wh, list] : bySize) {
+    SizeSummary s;
+    s.size = cv::Size(wh.first, wh.second);
+    s.frames = static_cast<int>(list.size());
+    for (const char* row : kRows) {
+      std::vector<double> v;
+      for (const FrameTimes* t : list) {
+        auto it = t->ms.find(row);
+        if (it != t->ms.end()) v.push_back(it->second);
+      }
+      if (v.empty()) continue;
+      double sum = 0;
+      for (double x : v) sum += x;
+      s.mean[row] = sum / v.size();
+      s.p95[row] = quantile95(v);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::string benchMarkdown(const std::vector<SizeSummary>& summary, const BenchOptions& o) {
+  std::ostringstream md;
+  char buf[160];
+  md << "Single thread, " << o.repetitions << " repetitions per frame (median kept), "
+     << (o.mode == DetectMode::Ring ? "ring" : "all-ellipses") << " mode.\n";
+  for (const SizeSummary& s : summary) {
+    md << "\n### " << s.size.width << "x" << s.size.height << " (" << s.frames << " frames)\n\n"
+       << "| stage (paper's Table 1) | mean ms | p95 ms |\n|---|---|---|\n";
+    const std::pair<const char*, const char*> labels[] = {
+        {"edges", "edge detection"},
+        {"arcs", "arc detection and classification"},
+        {"grouping", "arc grouping"},
+        {"fit", "parameter estimation"},
+        {"validate", "validity verification"},
+        {"refine", "sub-pixel refinement"},
+        {"total", "**total**"},
+        {"canny", "cv::Canny alone (floor)"},
+        {"edcircles", "EDCircles (peer)"}};
+    for (const auto& [key, label] : labels) {
+      if (!s.mean.count(key)) continue;
+      std::snprintf(buf, sizeof buf, "| %s | %.3f | %.3f |\n", label, s.mean.at(key),
+                    s.p95.at(key));
+      md << buf;
+    }
+    const double total = s.mean.at("total");
+    std::snprintf(buf, sizeof buf, "\ndetector / Canny: mean %.2fx, p95 %.2fx\n",
+                  total / s.mean.at("canny"), s.p95.at("total") / s.p95.at("canny"));
+    md << buf;
+    if (s.mean.count("edcircles")) {
+      std::snprintf(buf, sizeof buf, "EDCircles / detector: mean %.2fx\n",
+                    s.mean.at("edcircles") / total);
+      md << buf;
+    }
+  }
+  return md.str();
+}
+
+nlohmann::ordered_json benchJson(const std::vector<SizeSummary>& summary, const BenchOptions& o) {
+  nlohmann::ordered_json j;
+  j["repetitions"] = o.repetitions;
+  j["mode"] = o.mode == DetectMode::Ring ? "ring" : "all";
+  j["threads"] = 1;
+  j["sizes"] = nlohmann::ordered_json::array();
+  for (const SizeSummary& s : summary) {
+    nlohmann::ordered_json e;
+    e["width"] = s.size.width;
+    e["height"] = s.size.height;
+    e["frames"] = s.frames;
+    e["mean_ms"] = s.mean;
+    e["p95_ms"] = s.p95;
+    e["detector_over_canny"] = s.mean.at("total") / s.mean.at("canny");
+    if (s.mean.count("edcircles")) {
+      e["edcircles_over_detector"] = s.mean.at("edcircles") / s.mean.at("total");
+    }
+    j["sizes"].push_back(e);
+  }
+  return j;
+}
+
+}  // namespace dockring

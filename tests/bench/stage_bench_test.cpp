@@ -1,0 +1,33 @@
+#include <catch2/catch.hpp>
+
+#include "bench/stage_bench.h"
+#include "tests/test_scenes.h"
+
+TEST_CASE("bench times every stage and the baselines per size, and reports the ratios") {
+  std::vector<cv::Mat> frames;
+  for (int i = 0; i < 3; ++i) {
+    frames.push_back(
+        dockring::test::ellipseImage({320, 240}, {160, 120, 60, 40, 0.3 * i}, 30, 200));
+  }
+  frames.push_back(dockring::test::ellipseImage({200, 100}, {100, 50, 30, 20, 0}, 30, 200));
+  dockring::BenchOptions o;
+  o.repetitions = 2;
+  const auto times = dockring::timeFrames(frames, o);
+  REQUIRE(times.size() == 4);
+  const auto summary = dockring::summarizeBySize(times);
+  REQUIRE(summary.size() == 2);
+  for (const auto& s : summary) {
+    for (const char* row : {"edges", "arcs", "grouping", "fit", "validate", "total", "canny"}) {
+      CHECK(s.mean.count(row) == 1);
+    }
+    CHECK(s.mean.at("total") >= s.mean.at("edges"));
+    CHECK(s.p95.at("total") >= s.mean.at("total") * 0.5);
+    CHECK(s.mean.count("edcircles") == (dockring::edCirclesAvailable() ? 1 : 0));
+  }
+  const std::string md = dockring::benchMarkdown(summary, o);
+  CHECK(md.find("320x240 (3 frames)") != std::string::npos);
+  CHECK(md.find("detector / Canny") != std::string::npos);
+  const auto j = dockring::benchJson(summary, o);
+  CHECK(j["sizes"].size() == 2);
+  CHECK(j["sizes"][0]["detector_over_canny"].get<double>() > 0);
+}
