@@ -89,14 +89,13 @@ std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames, const Ben
   return out;
 }
 
-std::vector<SizeSummary> summarizeBySize(const std::vector<FrameTimes>& times) {
-  std::map<std::pair<int, int>, std::vector<const FrameTimes*>> bySize;
-  for (const auto& t : times) bySize[{t.size.width, t.size.height}].push_back(&t);
-  std::vector<SizeSummary> out;
-  for (const auto& [wh, list] : bySize) {
-    SizeSummary s;
-    s.size = cv::Size(wh.first, wh.second);
-    s.frames = static_cast<int>(list.size());
+namespace {
+
+SizeSummary summarize(cv::Size size, const std::vector<const FrameTimes*>& list) {
+  SizeSummary s;
+  s.size = size;
+  s.frames = static_cast<int>(list.size());
+  {
     for (const char* row : kRows) {
       std::vector<double> v;
       for (const FrameTimes* t : list) {
@@ -109,8 +108,24 @@ std::vector<SizeSummary> summarizeBySize(const std::vector<FrameTimes>& times) {
       s.mean[row] = sum / v.size();
       s.p95[row] = quantile95(v);
     }
-    out.push_back(s);
   }
+  return s;
+}
+
+}  // namespace
+
+std::vector<SizeSummary> summarizeBySize(const std::vector<FrameTimes>& times) {
+  std::map<std::pair<int, int>, std::vector<const FrameTimes*>> bySize;
+  std::vector<const FrameTimes*> all;
+  for (const auto& t : times) {
+    bySize[{t.size.width, t.size.height}].push_back(&t);
+    all.push_back(&t);
+  }
+  std::vector<SizeSummary> out;
+  // Many sizes (a photo collection): one summary over all frames instead of one per size.
+  if (bySize.size() > kMaxSizeTables) return {summarize(cv::Size(0, 0), all)};
+  for (const auto& [wh, list] : bySize)
+    out.push_back(summarize(cv::Size(wh.first, wh.second), list));
   return out;
 }
 
@@ -120,7 +135,12 @@ std::string benchMarkdown(const std::vector<SizeSummary>& summary, const BenchOp
   md << "Single thread, " << o.repetitions << " repetitions per frame (median kept), "
      << (o.mode == DetectMode::Ring ? "ring" : "all-ellipses") << " mode.\n";
   for (const SizeSummary& s : summary) {
-    md << "\n### " << s.size.width << "x" << s.size.height << " (" << s.frames << " frames)\n\n"
+    if (s.size.area() > 0) {
+      md << "\n### " << s.size.width << "x" << s.size.height;
+    } else {
+      md << "\n### all sizes";
+    }
+    md << " (" << s.frames << " frames)\n\n"
        << "| stage (paper's Table 1) | mean ms | p95 ms |\n|---|---|---|\n";
     const std::pair<const char*, const char*> labels[] = {
         {"edges", "edge detection"},

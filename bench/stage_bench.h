@@ -29,7 +29,7 @@ struct FrameTimes {
 
 // Mean and 95th percentile of each quantity over the frames of one size.
 struct SizeSummary {
-  cv::Size size;
+  cv::Size size;  // 0x0: all frames together
   int frames = 0;
   std::map<std::string, double> mean, p95;
 };
@@ -39,6 +39,8 @@ bool edCirclesAvailable();
 
 std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames, const BenchOptions& o);
 
+// One summary per image size; with more than kMaxSizeTables sizes, one over all frames.
+constexpr size_t kMaxSizeTables = 6;
 std::vector<SizeSummary> summarizeBySize(const std::vector<FrameTimes>& times);
 
 // The report: a markdown table per size with the ratios, and the same as JSON.

@@ -68,7 +68,7 @@ void drawCentreErrors(const std::vector<FrameOutcome>& frames, cv::Mat& img, cv:
     const int y = area.y + area.height - k * area.height / 4;
     cv::line(img, {area.x, y}, {area.x + area.width, y}, kGrid);
     char v[16];
-    std::snprintf(v, sizeof v, "%.1f", maxErr * k / 4);
+    std::snprintf(v, sizeof v, "%.2f", maxErr * k / 4);
     label(img, v, {area.x - 45, y + 4});
   }
   const double dx = frames.size() > 1 ? double(area.width) / (frames.size() - 1) : 0.0;

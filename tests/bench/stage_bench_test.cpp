@@ -31,3 +31,17 @@ TEST_CASE("bench times every stage and the baselines per size, and reports the r
   CHECK(j["sizes"].size() == 2);
   CHECK(j["sizes"][0]["detector_over_canny"].get<double>() > 0);
 }
+
+TEST_CASE("with many image sizes bench summarizes all frames together") {
+  std::vector<cv::Mat> frames;
+  for (int i = 0; i < 8; ++i) {
+    frames.push_back(
+        dockring::test::ellipseImage({100 + 10 * i, 100}, {50, 50, 30, 20, 0}, 30, 200));
+  }
+  dockring::BenchOptions o;
+  o.repetitions = 1;
+  const auto summary = dockring::summarizeBySize(dockring::timeFrames(frames, o));
+  REQUIRE(summary.size() == 1);
+  CHECK(summary[0].frames == 8);
+  CHECK(dockring::benchMarkdown(summary, o).find("all sizes (8 frames)") != std::string::npos);
+}

@@ -42,3 +42,21 @@ TEST_CASE("the plot is written as a PNG") {
   CHECK_FALSE(dockring::plotSequence({{t, t, true}}, "/nonexistent/dir/plot.png", &error));
   CHECK(error.find("/nonexistent/dir/plot.png") != std::string::npos);
 }
+
+TEST_CASE("a detection shifted to just above and just below IoU 0.8 is found, then not") {
+  // Two circles of radius r, d apart: IoU = lens / (2 pi r^2 - lens), solved for 0.8 exactly.
+  const double r = 40;
+  auto iou = [&](double d) {
+    const double lens = 2 * r * r * std::acos(d / (2 * r)) - d / 2 * std::sqrt(4 * r * r - d * d);
+    return lens / (2 * M_PI * r * r - lens);
+  };
+  double lo = 0, hi = 2 * r;
+  for (int i = 0; i < 100; ++i) (iou(0.5 * (lo + hi)) > 0.8 ? lo : hi) = 0.5 * (lo + hi);
+  const double d08 = lo;  // IoU(d08) = 0.8
+  const Ellipse truth{200, 150, r, r, 0};
+  auto shifted = [&](double d) { return Ellipse{truth.x + d, truth.y, r, r, 0}; };
+  const auto m = dockring::summarizeSequence(
+      {{truth, shifted(d08 - 0.02), true}, {truth, shifted(d08 + 0.02), true}});
+  CHECK(m.found == 1);
+  CHECK(m.wrong == 1);
+}
