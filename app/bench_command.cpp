@@ -53,6 +53,10 @@ bool writeText(const std::string& path, const std::string& text, std::ostream& e
 }  // namespace
 
 int runBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
+  if (args.track && args.all) {
+    err << "dockring bench: --track times ring mode; it does not combine with --all\n";
+    return 2;
+  }
   if (args.synthFrames > 0 && args.sizes.empty()) {
     err << "dockring bench: --synth needs at least one --size WxH\n";
     return 2;
@@ -65,7 +69,9 @@ int runBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   // Single thread for detector and baselines alike: the figures compare algorithms, not pools.
   const int threads = cv::getNumThreads();
   cv::setNumThreads(1);
-  const auto summary = summarizeBySize(timeFrames(frames, o));
+  std::vector<FrameTimes> times = timeFrames(frames, o);
+  if (args.track) addTrackingTimes(frames, o, &times);
+  const auto summary = summarizeBySize(times);
   cv::setNumThreads(threads);
   const std::string md = benchMarkdown(summary, o);
   out << md;

@@ -14,6 +14,7 @@ struct BenchArgs {
   std::vector<std::string> sizes;   // WxH of the synth frames
   int repetitions = 5;
   bool all = false;      // time the all-ellipses mode
+  bool track = false;    // also time the tracker over the frames in order
   std::string markdown;  // optional report files
   std::string json;
 };

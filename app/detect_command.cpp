@@ -9,6 +9,7 @@
 #include "app/config_file.h"
 #include "app/detection_json.h"
 #include "detector/detector.h"
+#include "detector/tracking.h"
 #include "ui/overlay.h"
 
 namespace dockring {
@@ -85,8 +86,14 @@ int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
     err << "dockring detect: no images given (see --help)\n";
     return 2;
   }
+  if (args.track && args.all) {
+    err << "dockring detect: --track follows the docking ring; it does not combine with --all\n";
+    return 2;
+  }
   EllipseDetector detector(options);
+  RingTracker tracker(options);
   const DetectMode mode = args.all ? DetectMode::All : DetectMode::Ring;
+  const ArcSet noArcs;
   int failures = 0;
   for (const std::string& path : args.images) {
     std::string error;
@@ -96,9 +103,15 @@ int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
       ++failures;
       continue;
     }
-    const Detection d = detector.detect(image, mode);
-    out << detectionToJson(path, image.cols, image.rows, d).dump() << "\n";
-    if (!args.drawDir.empty() && !writeAnnotated(args.drawDir, path, image, d, detector.arcs())) {
+    const Detection d = args.track ? tracker.track(image) : detector.detect(image, mode);
+    auto line = detectionToJson(path, image.cols, image.rows, d);
+    if (args.track) line["search"] = tracker.answeredFromWindow() ? "window" : "full";
+    out << line.dump() << "\n";
+    // Arcs found in a window are in the window's coordinates: only the ellipse is drawn then.
+    const ArcSet& arcs = !args.track                    ? detector.arcs()
+                         : tracker.answeredFromWindow() ? noArcs
+                                                        : tracker.detector().arcs();
+    if (!args.drawDir.empty() && !writeAnnotated(args.drawDir, path, image, d, arcs)) {
       err << "dockring detect: cannot write an annotated image into " << args.drawDir << "\n";
       ++failures;
     }

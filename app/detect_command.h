@@ -14,6 +14,7 @@ struct DetectArgs {
   std::string config;        // optional JSON file of detector options
   std::string drawDir;       // when set, an annotated PNG per image goes there
   bool printConfig = false;  // print every option with its value instead of detecting
+  bool track = false;        // the images are a sequence: search around the last ring first
   std::vector<std::string> images;
 };
 

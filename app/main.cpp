@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   detect->add_flag("--print-config", detectArgs.printConfig,
                    "Print every option with its value and exit");
+  detect->add_flag("--track", detectArgs.track,
+                   "The images are a sequence: search around the last ring first");
   detect->add_option("images", detectArgs.images, "Image files");
 
   std::string demoOut = "dockring_demo.png";
@@ -88,6 +90,7 @@ int main(int argc, char** argv) {
   bench->add_option("--reps", benchArgs.repetitions, "Repetitions per frame (median kept)")
       ->check(CLI::Range(1, 1000));
   bench->add_flag("--all", benchArgs.all, "Time the all-ellipses mode");
+  bench->add_flag("--track", benchArgs.track, "Also time the tracker, frames in order as a video");
   bench->add_option("--md", benchArgs.markdown, "Also write the markdown report here");
   bench->add_option("--json", benchArgs.json, "Also write the JSON report here");
 

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include <opencv2/imgproc.hpp>
+
+#include "detector/tracking.h"
 #ifdef DOCKRING_HAVE_XIMGPROC
 #include <opencv2/ximgproc/edge_drawing.hpp>
 #endif
@@ -33,8 +35,8 @@ double timeMs(F&& f) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-const char* const kRows[] = {"edges",  "arcs",  "grouping", "fit",      "validate",
-                             "refine", "total", "canny",    "edcircles"};
+const char* const kRows[] = {"edges",  "arcs",  "grouping", "fit",       "validate",
+                             "refine", "total", "canny",    "edcircles", "tracked"};
 
 }  // namespace
 
@@ -114,6 +116,19 @@ SizeSummary summarize(cv::Size size, const std::vector<const FrameTimes*>& list)
 
 }  // namespace
 
+void addTrackingTimes(const std::vector<cv::Mat>& frames, const BenchOptions& o,
+                      std::vector<FrameTimes>* times) {
+  std::vector<std::vector<double>> samples(frames.size());
+  for (int r = 0; r < o.repetitions; ++r) {
+    RingTracker tracker(o.detector);
+    for (size_t i = 0; i < frames.size(); ++i) {
+      if (i > 0 && frames[i].size() != frames[i - 1].size()) tracker.reset();  // a new sequence
+      samples[i].push_back(tracker.track(frames[i]).ms.total);
+    }
+  }
+  for (size_t i = 0; i < frames.size(); ++i) (*times)[i].ms["tracked"] = median(samples[i]);
+}
+
 std::vector<SizeSummary> summarizeBySize(const std::vector<FrameTimes>& times) {
   std::map<std::pair<int, int>, std::vector<const FrameTimes*>> bySize;
   std::vector<const FrameTimes*> all;
@@ -151,7 +166,8 @@ std::string benchMarkdown(const std::vector<SizeSummary>& summary, const BenchOp
         {"refine", "sub-pixel refinement"},
         {"total", "**total**"},
         {"canny", "cv::Canny alone (floor)"},
-        {"edcircles", "EDCircles (peer)"}};
+        {"edcircles", "EDCircles (peer)"},
+        {"tracked", "total, tracking (window first)"}};
     for (const auto& [key, label] : labels) {
       if (!s.mean.count(key)) continue;
       std::snprintf(buf, sizeof buf, "| %s | %.3f | %.3f |\n", label, s.mean.at(key),
@@ -165,6 +181,11 @@ std::string benchMarkdown(const std::vector<SizeSummary>& summary, const BenchOp
     if (s.mean.count("edcircles")) {
       std::snprintf(buf, sizeof buf, "EDCircles / detector: mean %.2fx\n",
                     s.mean.at("edcircles") / total);
+      md << buf;
+    }
+    if (s.mean.count("tracked")) {
+      std::snprintf(buf, sizeof buf, "full frame / tracking: mean %.2fx\n",
+                    total / s.mean.at("tracked"));
       md << buf;
     }
   }
@@ -188,6 +209,8 @@ nlohmann::ordered_json benchJson(const std::vector<SizeSummary>& summary, const 
     if (s.mean.count("edcircles")) {
       e["edcircles_over_detector"] = s.mean.at("edcircles") / s.mean.at("total");
     }
+    if (s.mean.count("tracked"))
+      e["full_over_tracking"] = s.mean.at("total") / s.mean.at("tracked");
     j["sizes"].push_back(e);
   }
   return j;

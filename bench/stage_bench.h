@@ -24,7 +24,7 @@ struct BenchOptions {
 struct FrameTimes {
   cv::Size size;
   std::map<std::string, double> ms;  // edges, arcs, grouping, fit, validate, refine, total,
-                                     // canny, edcircles
+                                     // canny, edcircles, tracked
 };
 
 // Mean and 95th percentile of each quantity over the frames of one size.
@@ -38,6 +38,11 @@ struct SizeSummary {
 bool edCirclesAvailable();
 
 std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames, const BenchOptions& o);
+
+// Adds "tracked": the RingTracker's time per frame, the frames taken in order as a video (a new
+// sequence where the size changes), median over o.repetitions passes.
+void addTrackingTimes(const std::vector<cv::Mat>& frames, const BenchOptions& o,
+                      std::vector<FrameTimes>* times);
 
 // One summary per image size; with more than kMaxSizeTables sizes, one over all frames.
 constexpr size_t kMaxSizeTables = 6;

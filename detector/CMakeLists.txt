@@ -8,6 +8,7 @@ add_library(dockring_detector
   grouping.cpp
   refinement.cpp
   selection.cpp
+  tracking.cpp
   validation.cpp
 )
 target_include_directories(dockring_detector PUBLIC ${PROJECT_SOURCE_DIR})

@@ -48,16 +48,16 @@ void classifyArc(int gradQuadrant, double sagittaSign, ArcQuadrant* quadrant, Po
 
 namespace {
 
-void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* labels) {
+// Lists the edge pixels (row-major, as a scan would meet them) and labels each with its gradient
+// quadrant + 1; every other pixel is 0. Only the few edge pixels are visited one by one.
+void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* labels,
+                            std::vector<cv::Point>* edgePixels) {
   labels->create(edges.edges.size(), CV_8UC1);
-  for (int y = 0; y < edges.edges.rows; ++y) {
-    const uchar* e = edges.edges.ptr<uchar>(y);
-    const short* dx = edges.dx.ptr<short>(y);
-    const short* dy = edges.dy.ptr<short>(y);
-    uchar* out = labels->ptr<uchar>(y);
-    for (int x = 0; x < edges.edges.cols; ++x) {
-      out[x] = e[x] ? static_cast<uchar>(gradientQuadrant(dx[x], dy[x]) + 1) : 0;
-    }
+  labels->setTo(0);
+  cv::findNonZero(edges.edges, *edgePixels);
+  for (const cv::Point& p : *edgePixels) {
+    labels->at<uchar>(p) =
+        static_cast<uchar>(gradientQuadrant(edges.dx.at<short>(p), edges.dy.at<short>(p)) + 1);
   }
 }
 
@@ -164,26 +164,24 @@ void splitAndEmit(const EdgeMap& edges, const ArcOptions& options, int gradQuadr
 void extractArcs(const EdgeMap& edges, const ArcOptions& options, ArcSet* out) {
   out->points.clear();
   out->arcs.clear();
-  labelGradientQuadrants(edges, &out->labels);
+  labelGradientQuadrants(edges, &out->labels, &out->edgePixels);
   cv::Mat& labels = out->labels;
-  for (int y = 0; y < labels.rows; ++y) {
-    for (int x = 0; x < labels.cols; ++x) {
-      const uchar label = labels.ptr<uchar>(y)[x];
-      if (label == 0) continue;
-      collectComponent(&labels, {x, y}, label, &out->stack, &out->component);
-      if (static_cast<int>(out->component.size()) < options.minLength) continue;
-      const int q = label - 1;
-      // Along a quarter arc the tangent keeps one diagonal direction, so the arc is monotone in
-      // this key: x - y where the gradient is (+,+) or (-,-), x + y otherwise.
-      const bool falling = (q == 0 || q == 2);
-      std::sort(out->component.begin(), out->component.end(),
-                [falling](const cv::Point& p1, const cv::Point& p2) {
-                  const int k1 = falling ? p1.x - p1.y : p1.x + p1.y;
-                  const int k2 = falling ? p2.x - p2.y : p2.x + p2.y;
-                  return k1 != k2 ? k1 < k2 : p1.x < p2.x;
-                });
-      splitAndEmit(edges, options, q, out);
-    }
+  for (const cv::Point& seed : out->edgePixels) {
+    const uchar label = labels.at<uchar>(seed);
+    if (label == 0) continue;  // no quadrant, or already taken into a component
+    collectComponent(&labels, seed, label, &out->stack, &out->component);
+    if (static_cast<int>(out->component.size()) < options.minLength) continue;
+    const int q = label - 1;
+    // Along a quarter arc the tangent keeps one diagonal direction, so the arc is monotone in
+    // this key: x - y where the gradient is (+,+) or (-,-), x + y otherwise.
+    const bool falling = (q == 0 || q == 2);
+    std::sort(out->component.begin(), out->component.end(),
+              [falling](const cv::Point& p1, const cv::Point& p2) {
+                const int k1 = falling ? p1.x - p1.y : p1.x + p1.y;
+                const int k2 = falling ? p2.x - p2.y : p2.x + p2.y;
+                return k1 != k2 ? k1 < k2 : p1.x < p2.x;
+              });
+    splitAndEmit(edges, options, q, out);
   }
 }
 

@@ -70,6 +70,7 @@ struct ArcSet {
   std::vector<Arc> arcs;
   // Scratch reused between frames.
   cv::Mat labels;
+  std::vector<cv::Point> edgePixels;
   std::vector<cv::Point> component;
   std::vector<cv::Point> stack;
   std::vector<std::pair<int, int>> ranges;

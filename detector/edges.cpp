@@ -30,8 +30,8 @@ void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out)
     cv::GaussianBlur(out->gray, out->gray, cv::Size(options.blurKernel, options.blurKernel),
                      options.blurSigma, options.blurSigma, cv::BORDER_REPLICATE);
   }
-  cv::Sobel(out->gray, out->dx, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
-  cv::Sobel(out->gray, out->dy, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
+  // Both 3x3 Sobel derivatives in one pass (the same values as two cv::Sobel calls).
+  cv::spatialGradient(out->gray, out->dx, out->dy, 3, cv::BORDER_REPLICATE);
   cv::Canny(out->dx, out->dy, out->edges, options.cannyLow, options.cannyHigh, true);
 }
 

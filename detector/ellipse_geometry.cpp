@@ -102,14 +102,21 @@ bool conicToEllipse(const Conic& k, Ellipse* out) {
   return true;
 }
 
-double rayDistance(const Ellipse& e, const Eigen::Vector2d& p) {
-  const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
-  const double dx = p.x() - e.x, dy = p.y() - e.y;
+EllipseFrame::EllipseFrame(const Ellipse& e)
+    : x(e.x), y(e.y), a(e.a), b(e.b), ca(std::cos(e.angleRad)), sa(std::sin(e.angleRad)) {}
+
+double EllipseFrame::rayDistance(double px, double py) const {
+  const double dx = px - x, dy = py - y;
   const double u = ca * dx + sa * dy, v = -sa * dx + ca * dy;
-  const double r = std::hypot(u, v);
-  const double k = std::hypot(u / e.a, v / e.b);
-  if (k <= 0.0) return std::min(e.a, e.b);  // p is the centre: the nearest ray hit is at b
+  const double r = std::sqrt(u * u + v * v);
+  const double ua = u / a, vb = v / b;
+  const double k = std::sqrt(ua * ua + vb * vb);
+  if (k <= 0.0) return std::min(a, b);  // the centre: the nearest ray hit is at b
   return r / k - r;
+}
+
+double rayDistance(const Ellipse& e, const Eigen::Vector2d& p) {
+  return EllipseFrame(e).rayDistance(p.x(), p.y());
 }
 
 std::vector<Eigen::Vector2d> ellipsePolygon(const Ellipse& e, int n) {

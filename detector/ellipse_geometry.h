@@ -46,6 +46,15 @@ bool conicToEllipse(const Conic& conic, Ellipse* out);
 // (the paper's eq. 10): positive inside, negative outside.
 double rayDistance(const Ellipse& e, const Eigen::Vector2d& p);
 
+// An ellipse with its trigonometry done once, for many point queries in a row.
+struct EllipseFrame {
+  explicit EllipseFrame(const Ellipse& e);
+  // rayDistance() of point (px, py).
+  double rayDistance(double px, double py) const;
+
+  double x, y, a, b, ca, sa;  // centre, semi-axes, cos and sin of the angle
+};
+
 // Convex polygon of n vertices inscribed in the ellipse, counter-clockwise in a y-up frame.
 std::vector<Eigen::Vector2d> ellipsePolygon(const Ellipse& e, int n);
 

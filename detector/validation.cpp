@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace dockring {
 
@@ -24,13 +25,12 @@ std::string ValidationOptions::Check() const {
 double arcScore(const std::vector<cv::Point>& points,
                 const std::vector<std::pair<int, int>>& ranges, const Ellipse& e,
                 double inlierDistance) {
+  const EllipseFrame frame(e);
   int total = 0, inliers = 0;
   for (const auto& [b, end] : ranges) {
     for (int i = b; i < end; ++i) {
       ++total;
-      if (std::abs(rayDistance(e, Eigen::Vector2d(points[i].x, points[i].y))) < inlierDistance) {
-        ++inliers;
-      }
+      if (std::abs(frame.rayDistance(points[i].x, points[i].y)) < inlierDistance) ++inliers;
     }
   }
   return total > 0 ? double(inliers) / total : 0.0;
@@ -42,15 +42,17 @@ PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polari
   const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
   const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
   int inside = 0, hits = 0, tightHits = 0;
-  for (int k = 0; k < samples; ++k) {
+  // (cos t, sin t) advanced by a fixed rotation per sample instead of two calls each.
+  const double cd = std::cos(2.0 * M_PI / samples), sd = std::sin(2.0 * M_PI / samples);
+  double ct = 1.0, st = 0.0;
+  for (int k = 0; k < samples;
+       ++k, std::tie(ct, st) = std::make_pair(ct * cd - st * sd, st * cd + ct * sd)) {
     // The best support still possible: every remaining sample inside and backed, or all outside.
     const int left = samples - k;
     if (stopBelow > 0 && k > 0 && (hits + left) < stopBelow * (inside + left) &&
         (inside == 0 || hits < stopBelow * inside)) {
       break;
     }
-    const double t = 2.0 * M_PI * k / samples;
-    const double ct = std::cos(t), st = std::sin(t);
     const double px = e.x + e.a * ct * ca - e.b * st * sa;
     const double py = e.y + e.a * ct * sa + e.b * st * ca;
     const int ix = static_cast<int>(std::lround(px)), iy = static_cast<int>(std::lround(py));

@@ -58,3 +58,21 @@ TEST_CASE("detect with a bad config exits 2 before any image") {
   CHECK(out.str().empty());
   CHECK(err.str().find("edges.canny_low") != std::string::npos);
 }
+
+TEST_CASE("detect --track treats the images as a sequence and says where it searched") {
+  const auto scene = dockring::drawDemoScene(640, 480, 5);
+  REQUIRE(cv::imwrite("detect_track.png", scene.image));
+  dockring::DetectArgs args;
+  args.track = true;
+  args.images = {"detect_track.png", "detect_track.png", "detect_track.png"};
+  std::ostringstream out, err;
+  REQUIRE(dockring::runDetect(args, out, err) == 0);
+  const auto j = lines(out.str());
+  REQUIRE(j.size() == 3);
+  CHECK(j[0]["search"] == "full");
+  CHECK(j[2]["search"] == "window");
+  CHECK(j[2]["ellipses"].size() == 1);
+  args.all = true;
+  CHECK(dockring::runDetect(args, out, err) == 2);
+  CHECK(err.str().find("--track") != std::string::npos);
+}

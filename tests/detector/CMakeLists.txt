@@ -8,6 +8,7 @@ add_executable(detector_tests
   grouping_test.cpp
   refinement_test.cpp
   selection_test.cpp
+  tracking_test.cpp
   validation_test.cpp
 )
 target_link_libraries(detector_tests PRIVATE dockring_detector dockring_eval Catch2::Catch2)
