@@ -23,10 +23,16 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+# Optional camera backends: each compiles only when its library is found.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBV4L IMPORTED_TARGET GLOBAL libv4l2 libv4lconvert)
+pkg_check_modules(ARAVIS IMPORTED_TARGET GLOBAL aravis-0.8)
 
 add_subdirectory(detector)
 add_subdirectory(eval)
 add_subdirectory(synth)
+add_subdirectory(capture)
 add_subdirectory(bench)
 add_subdirectory(ui)
 add_subdirectory(app)

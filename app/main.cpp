@@ -1,4 +1,6 @@
 // dockring: finds a spacecraft's docking ring in images and video.
+#include <csignal>
+#include <atomic>
 #include <iostream>
 #include <string>
 
@@ -8,11 +10,64 @@
 #include "app/demo_scene.h"
 #include "app/detect_command.h"
 #include "app/detection_json.h"
+#include "app/devices_command.h"
 #include "app/eval_command.h"
+#include "app/run_command.h"
 #include "app/synth_command.h"
 #include "ui/overlay.h"
 
 namespace {
+
+std::atomic<bool> g_stopRequested{false};
+
+// The first SIGINT/SIGTERM asks the run to finish (outputs closed properly); a second one
+// gets the default action, for a run that does not stop.
+void onStopSignal(int signal) {
+  g_stopRequested = true;
+  std::signal(signal, SIG_DFL);
+}
+
+void installStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+void addRunOptions(CLI::App* run, dockring::RunArgs* a) {
+  run->add_option("--source", a->source,
+                  "v4l2:/dev/videoN | aravis:ID | file:PATH | images:DIR|GLOB | synth:[seed=S,frames=N,negatives=K,loop]")
+      ->capture_default_str();
+  run->add_option("--detections", a->detections, "Write one JSON line per processed frame here");
+  run->add_option("--sink", a->sinks, "window | mp4:PATH | png:DIR | none (repeatable)");
+  run->add_option("--frames", a->frames, "Stop after this many processed frames")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--duration", a->duration, "Stop after this many seconds")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--size", a->size, "Requested frame size WxH (cameras, synth)");
+  run->add_option("--fps", a->sourceOptions.fps, "Requested frame rate (cameras, synth, paced files)")
+      ->check(CLI::Range(0.0, 1000.0));
+  run->add_option("--format", a->sourceOptions.fourcc, "V4L2 pixel format: YUYV, MJPG, GREY, ...");
+  run->add_option("--exposure", a->sourceOptions.exposureUs, "Exposure time, microseconds");
+  run->add_option("--gain", a->sourceOptions.gain, "Gain, in the camera's units");
+  run->add_flag("--auto-exposure", a->sourceOptions.autoExposure, "Let the camera set the exposure");
+  run->add_option("--ctrl", a->controls, "V4L2 control name=value (repeatable)");
+  run->add_option("--buffers", a->sourceOptions.buffers, "Driver/stream buffers")
+      ->check(CLI::Range(2, 64));
+  run->add_flag("--realtime", a->sourceOptions.realtime,
+                "Files and folders: pace at the frame rate, newest frame wins (default: every frame, "
+                "as fast as possible)");
+  run->add_option("--start", a->sourceOptions.startSeconds, "Files: start here, seconds")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--frame-timeout", a->sourceOptions.frameTimeoutSeconds,
+                  "Live sources: no frame for this many seconds ends the run")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--all", a->all, "Every ellipse instead of the docking ring");
+  run->add_flag("--no-track", a->noTrack, "Search the full frame every frame");
+  run->add_option("--config", a->config, "JSON file of detector options");
+  run->add_flag("--quiet", a->quiet, "No stats line each second");
+}
 
 // The embedded default: a drawn docking ring, detected and written out annotated.
 int runDemo(const std::string& outPath) {
@@ -94,7 +149,22 @@ int main(int argc, char** argv) {
   bench->add_option("--md", benchArgs.markdown, "Also write the markdown report here");
   bench->add_option("--json", benchArgs.json, "Also write the JSON report here");
 
+  dockring::RunArgs runArgs;
+  auto* run = app.add_subcommand("run", "Run a camera, video or simulator through the detector");
+  addRunOptions(run, &runArgs);
+
+  bool devicesJson = false, devicesFake = false;
+  auto* devices = app.add_subcommand("devices", "List V4L2 devices and Aravis cameras");
+  devices->add_flag("--json", devicesJson, "Print the list as JSON");
+  devices->add_flag("--fake", devicesFake, "Include Aravis' in-process fake camera");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*run) {
+    installStopHandlers();
+    return dockring::runRun(runArgs, &g_stopRequested, std::cout, std::cerr);
+  }
+  if (*devices) return dockring::runDevices(devicesJson, devicesFake, std::cout);
 
   if (*bench) return dockring::runBench(benchArgs, std::cout, std::cerr);
 

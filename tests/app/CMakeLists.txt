@@ -3,6 +3,8 @@ add_executable(app_tests
   config_file_test.cpp
   detect_command_test.cpp
   eval_command_test.cpp
+  pipeline_test.cpp
+  run_command_test.cpp
   synth_command_test.cpp
 )
 target_link_libraries(app_tests PRIVATE dockring_app Catch2::Catch2)

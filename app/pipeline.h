@@ -1,0 +1,68 @@
+// The live pipeline: a capture thread reads the source and hands frames through a one-slot
+// mailbox to a detector worker; results come back, in order, to the caller's thread (the
+// render and record side).
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "capture/frame_source.h"
+#include "detector/detector.h"
+#include "detector/tracking.h"
+
+namespace dockring {
+
+struct PipelineOptions {
+  DetectMode mode = DetectMode::Ring;
+  bool track = true;        // ring mode: search around the last ring first (RingTracker)
+  DetectorOptions detector;
+  TrackingOptions tracking;
+  int64_t maxFrames = 0;    // stop after this many processed frames, 0 = no bound
+  double maxSeconds = 0;    // stop after this long, 0 = no bound
+  bool keepArcs = true;     // copy the frame's arcs into each result (for drawing)
+  const std::atomic<bool>* stop = nullptr;  // set elsewhere (a signal) to end the run
+
+  std::string Check() const;
+};
+
+// One processed frame.
+struct FrameResult {
+  int64_t index = 0;  // processed frames before this one
+  Frame frame;
+  Detection detection;
+  ArcSet arcs;              // in frame coordinates; empty unless keepArcs
+  bool fromWindow = false;  // the tracker's window search answered
+  std::chrono::steady_clock::time_point done;
+  double latencyMs = 0;         // from leaving the source to the detection's end
+  int64_t droppedSource = 0;    // frames the source lost so far (sequence gaps)
+  int64_t droppedPipeline = 0;  // frames overwritten in the mailbox so far
+};
+
+// Once a second, over that second.
+struct PipelineStats {
+  double fpsIn = 0, fpsProcessed = 0;
+  int64_t droppedSource = 0, droppedPipeline = 0;  // totals
+  double latencyMedianMs = 0;
+};
+
+struct RunSummary {
+  int64_t framesIn = 0, framesProcessed = 0, found = 0;
+  int64_t droppedSource = 0, droppedPipeline = 0;
+  double seconds = 0;
+  double latencyMedianMs = 0;
+  bool sourceFailed = false;  // the run ended on a source error (the frames before it all came)
+  std::string error;
+  bool interrupted = false;  // ended by the stop flag, a bound, or the consumer
+};
+
+// Runs `source` through the detector until it ends, fails, a bound is reached, the stop flag is
+// set or `onResult` returns false. `onResult` and `onStats` run on the calling thread.
+RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
+                       const std::function<bool(const FrameResult&)>& onResult,
+                       const std::function<void(const PipelineStats&)>& onStats = {});
+
+}  // namespace dockring

@@ -1,0 +1,162 @@
+#include "app/run_command.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <ostream>
+
+#include "app/config_file.h"
+#include "app/detection_json.h"
+#include "app/synth_command.h"
+
+namespace dockring {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start, std::chrono::steady_clock::time_point t) {
+  return std::round(std::chrono::duration<double>(t - start).count() * 1e6) / 1e6;
+}
+
+// The name a frame goes by in the detections file: the path of a still image, else the frame's
+// number as the name `dockring synth` gives the same frame, so `eval --truth` can score a run.
+std::string frameName(const FrameResult& r) {
+  if (!r.frame.name.empty()) return r.frame.name;
+  char name[32];
+  std::snprintf(name, sizeof name, "%04lld.png", static_cast<long long>(r.frame.sequence));
+  return name;
+}
+
+bool parseControls(const std::vector<std::string>& texts, SourceOptions* o, std::string* error) {
+  for (const std::string& t : texts) {
+    const size_t eq = t.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == t.size()) {
+      *error = "--ctrl " + t + ": expected name=value";
+      return false;
+    }
+    o->controls.push_back({t.substr(0, eq), t.substr(eq + 1)});
+  }
+  return true;
+}
+
+void printStats(const std::string& source, const PipelineStats& s, std::ostream& err) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%s: %.1f fps in, %.1f fps processed, dropped %lld at source, %lld in pipeline, "
+                "latency median %.1f ms\n",
+                source.c_str(), s.fpsIn, s.fpsProcessed, static_cast<long long>(s.droppedSource),
+                static_cast<long long>(s.droppedPipeline), s.latencyMedianMs);
+  err << line << std::flush;
+}
+
+}  // namespace
+
+nlohmann::ordered_json runResultToJson(const FrameResult& r, std::chrono::steady_clock::time_point start) {
+  nlohmann::ordered_json j;
+  j["frame"] = r.index;
+  j["sequence"] = r.frame.sequence;
+  j["t_source"] = r.frame.timestamp;
+  j["clock"] = frameClockName(r.frame.clock);
+  j["t_capture"] = secondsSince(start, r.frame.received);
+  j["t_done"] = secondsSince(start, r.done);
+  j["latency_ms"] = std::round(r.latencyMs * 1000) / 1000;
+  j["dropped_source"] = r.droppedSource;
+  j["dropped_pipeline"] = r.droppedPipeline;
+  j["search"] = r.fromWindow ? "window" : "full";
+  const nlohmann::ordered_json detection =
+      detectionToJson(frameName(r), r.frame.image.cols, r.frame.image.rows, r.detection);
+  for (auto it = detection.begin(); it != detection.end(); ++it) j[it.key()] = it.value();
+  return j;
+}
+
+int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out, std::ostream& err) {
+  SourceOptions sourceOptions = args.sourceOptions;
+  std::string error;
+  if (!args.size.empty() && !parseSize(args.size, &sourceOptions.width, &sourceOptions.height)) {
+    err << "dockring run: --size " << args.size << ": expected WxH, 16..8192 each\n";
+    return 2;
+  }
+  if (!parseControls(args.controls, &sourceOptions, &error)) {
+    err << "dockring run: " << error << "\n";
+    return 2;
+  }
+  PipelineOptions pipeline;
+  if (!args.config.empty()) {
+    const std::string problem = loadConfigFile(args.config, &pipeline.detector);
+    if (!problem.empty()) {
+      err << "dockring run: " << problem << "\n";
+      return 2;
+    }
+  }
+  pipeline.mode = args.all ? DetectMode::All : DetectMode::Ring;
+  pipeline.track = !args.all && !args.noTrack;
+  pipeline.maxFrames = args.frames;
+  pipeline.maxSeconds = args.duration;
+  pipeline.stop = stop;
+  pipeline.keepArcs = false;
+  if (const std::string problem = pipeline.Check(); !problem.empty()) {
+    err << "dockring run: " << problem << "\n";
+    return 2;
+  }
+  // Outputs are opened before the source, so a bad path costs no capture.
+  std::ofstream detections;
+  if (!args.detections.empty()) {
+    detections.open(args.detections, std::ios::out | std::ios::trunc);
+    if (!detections) {
+      err << "dockring run: cannot write " << args.detections << " (" << std::strerror(errno) << ")\n";
+      return 2;
+    }
+  }
+  std::unique_ptr<FrameSource> source = openSource(args.source, sourceOptions, &error);
+  if (!source) {
+    err << "dockring run: " << args.source << ": " << error << "\n";
+    return 1;
+  }
+  for (const std::string& note : source->notes()) err << args.source << ": " << note << "\n";
+
+  const auto start = std::chrono::steady_clock::now();
+  bool writeFailed = false;
+  const RunSummary summary = runPipeline(
+      *source, pipeline,
+      [&](const FrameResult& r) {
+        if (detections.is_open()) {
+          // Flushed per line: a crash or a kill later still leaves whole lines.
+          detections << runResultToJson(r, start).dump() << "\n" << std::flush;
+          if (!detections) {
+            writeFailed = true;
+            return false;
+          }
+        }
+        return true;
+      },
+      [&](const PipelineStats& s) {
+        if (!args.quiet) printStats(args.source, s, err);
+      });
+
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "%s: %lld frames in, %lld processed, ring found in %lld, %.1f s (%.1f fps), dropped "
+                "%lld at source, %lld in pipeline, latency median %.1f ms\n",
+                args.source.c_str(), static_cast<long long>(summary.framesIn),
+                static_cast<long long>(summary.framesProcessed), static_cast<long long>(summary.found),
+                summary.seconds, summary.seconds > 0 ? summary.framesProcessed / summary.seconds : 0.0,
+                static_cast<long long>(summary.droppedSource),
+                static_cast<long long>(summary.droppedPipeline), summary.latencyMedianMs);
+  out << line;
+  if (const std::string stats = source->statistics(); !stats.empty()) {
+    out << args.source << ": " << stats << "\n";
+  }
+  if (writeFailed) {
+    err << "dockring run: writing " << args.detections << " failed (" << std::strerror(errno)
+        << "); the lines before it are whole\n";
+    return 1;
+  }
+  if (summary.sourceFailed) {
+    err << "dockring run: " << args.source << ": " << summary.error << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace dockring

@@ -1,0 +1,40 @@
+// `dockring run`: a source through the pipeline to the sinks and the detections file.
+#pragma once
+
+#include <atomic>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/pipeline.h"
+#include "capture/frame_source.h"
+
+namespace dockring {
+
+struct RunArgs {
+  std::string source = "synth:";  // the source URI
+  SourceOptions sourceOptions;
+  std::vector<std::string> controls;  // "name=value" V4L2 controls
+  std::string size;                   // "WxH", empty = the source's default
+  std::string detections;             // JSON lines file, one per processed frame
+  std::vector<std::string> sinks;     // window, mp4:PATH, png:DIR, none
+  int64_t frames = 0;                 // bound on processed frames, 0 = none
+  double duration = 0;                // bound in seconds, 0 = none
+  bool all = false;                   // every ellipse instead of the ring
+  bool noTrack = false;               // full-frame search on every frame
+  std::string config;                 // JSON file of detector options
+  bool quiet = false;                 // no stats line each second
+};
+
+// The detections line of one processed frame: the `detect` fields and frame, sequence,
+// t_source, clock, t_capture, t_done (seconds since `start`), latency_ms, dropped_source,
+// dropped_pipeline, search.
+nlohmann::ordered_json runResultToJson(const FrameResult& r, std::chrono::steady_clock::time_point start);
+
+// Runs until the source ends or fails, a bound, or *stop. Returns the exit code: 0, 1 when the
+// source failed or an output could not be written, 2 for bad arguments (refused before work).
+int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out, std::ostream& err);
+
+}  // namespace dockring

@@ -1,0 +1,176 @@
+#include "capture/aravis_source.h"
+
+#include <arv.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "detector/detector.h"
+#include "tests/test_scenes.h"
+
+extern char** environ;
+
+namespace dockring {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The ring the fill pattern draws, in a 512x512 frame: dark hatch, bright face, mid background.
+const Ellipse kRing{260.0, 250.0, 120.0, 90.0, 0.3};
+
+void drawRing(ArvBuffer* buffer, void*, guint32, guint32, ArvPixelFormat format) {
+  if (format != ARV_PIXEL_FORMAT_MONO_8) return;
+  // The received size is set after the pattern is drawn: the fake camera's payload is w * h.
+  auto* data = static_cast<uint8_t*>(const_cast<void*>(arv_buffer_get_data(buffer, nullptr)));
+  const int w = arv_buffer_get_image_width(buffer), h = arv_buffer_get_image_height(buffer);
+  if (data == nullptr || w <= 0 || h <= 0) return;
+  cv::Mat image(h, w, CV_8UC1, data);
+  image.setTo(90);
+  test::fillEllipse(image, {kRing.x, kRing.y, kRing.a * 1.35, kRing.b * 1.35, kRing.angleRad}, 210);
+  test::fillEllipse(image, kRing, 35);
+}
+
+// A GigE Vision fake camera on loopback, as a child process, with its own serial.
+class FakeGigECamera {
+ public:
+  explicit FakeGigECamera(const std::string& serial) : serial_(serial) {
+    const char* argv[] = {"arv-fake-gv-camera-0.8", "-i", "127.0.0.1", "-s", serial.c_str(), nullptr};
+    REQUIRE(posix_spawnp(&pid_, argv[0], nullptr, nullptr, const_cast<char**>(argv), environ) == 0);
+    // Up when Aravis lists it.
+    for (int i = 0; i < 50 && !listed(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    REQUIRE(listed());
+  }
+  ~FakeGigECamera() { kill(); }
+  std::string id() const { return "Aravis-Fake-" + serial_; }
+  void kill() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+
+ private:
+  bool listed() const {
+    for (const AravisDeviceInfo& d : listAravisDevices(false)) {
+      if (d.id == id()) return true;
+    }
+    return false;
+  }
+  std::string serial_;
+  pid_t pid_ = -1;
+};
+
+struct CommandResult {
+  int exitCode;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Every line is a whole JSON object; returns how many.
+int wholeJsonLines(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    REQUIRE(nlohmann::json::accept(line));
+    ++n;
+  }
+  return n;
+}
+
+const fs::path kDir = fs::temp_directory_path() / "dockring_aravis_test";
+
+}  // namespace
+
+TEST_CASE("Aravis' in-process fake camera streams a drawn ring that the detector finds", "[aravis]") {
+  std::string error;
+  auto source = AravisSource::open("Fake_1", {}, &error);
+  REQUIRE(source);
+  ArvDevice* device = arv_camera_get_device(source->camera());
+  REQUIRE(ARV_IS_FAKE_DEVICE(device));
+  arv_fake_camera_set_fill_pattern(arv_fake_device_get_fake_camera(ARV_FAKE_DEVICE(device)), drawRing, nullptr);
+  EllipseDetector detector;
+  int frames = 0, found = 0;
+  Frame f;
+  while (frames < 8) {
+    const ReadStatus status = source->read(&f);
+    INFO("source error: " << source->error());
+    REQUIRE(status == ReadStatus::Frame);
+    if (f.image.empty()) continue;
+    REQUIRE(f.clock == FrameClock::Camera);
+    // The pattern may start a frame late.
+    if (++frames <= 2) continue;
+    const Detection d = detector.detect(f.image, DetectMode::Ring);
+    if (d.ellipses.empty()) continue;
+    const Ellipse& e = d.ellipses[0].ellipse;
+    if (std::hypot(e.x - kRing.x, e.y - kRing.y) < 1.5 && std::abs(e.a - kRing.a) < 1.5) ++found;
+  }
+  CHECK(found == 6);
+  CHECK(source->streamStats().completed >= 8);
+  CHECK(source->streamStats().failures == 0);
+}
+
+TEST_CASE("an unknown Aravis camera is a clear error", "[aravis]") {
+  std::string error;
+  CHECK_FALSE(AravisSource::open("No-Such-Camera-42", {}, &error));
+  CHECK(error.find("no such camera") == 0);
+}
+
+TEST_CASE("dockring run grabs from the GigE fake camera on loopback without failures", "[aravis][gige]") {
+  fs::create_directories(kDir);
+  FakeGigECamera camera("DR01");
+  const fs::path detections = kDir / "gige.jsonl", out = kDir / "gige.out", err = kDir / "gige.err";
+  const std::string cmd = std::string(DOCKRING_BINARY) + " run --quiet --source aravis:" + camera.id() +
+                          " --frames 40 --detections " + detections.string() + " >" + out.string() +
+                          " 2>" + err.string();
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  CHECK(wholeJsonLines(detections) == 40);
+  const std::string summary = slurp(out);
+  INFO(summary << slurp(err));
+  CHECK(summary.find("40 processed") != std::string::npos);
+  CHECK(summary.find(", failures 0,") != std::string::npos);
+}
+
+TEST_CASE("killing the GigE camera mid-run ends the run with the error, frames so far kept", "[aravis][gige]") {
+  fs::create_directories(kDir);
+  FakeGigECamera camera("DR02");
+  const fs::path detections = kDir / "killed.jsonl", err = kDir / "killed.err";
+  fs::remove(detections);
+  const std::string cmd = std::string(DOCKRING_BINARY) + " run --quiet --frame-timeout 2 --source aravis:" +
+                          camera.id() + " --detections " + detections.string() + " >/dev/null 2>" + err.string();
+  std::thread killer([&] {
+    // Kill it once the run has written some frames.
+    for (int i = 0; i < 100; ++i) {
+      std::error_code ec;
+      if (fs::exists(detections, ec) && fs::file_size(detections, ec) > 2000) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    camera.kill();
+  });
+  const auto start = std::chrono::steady_clock::now();
+  const int status = std::system(cmd.c_str());
+  killer.join();
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(30));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  const std::string message = slurp(err);
+  INFO(message);
+  CHECK((message.find("camera lost") != std::string::npos || message.find("no frame for") != std::string::npos));
+  CHECK(wholeJsonLines(detections) >= 5);
+}
+
+}  // namespace dockring

@@ -1,0 +1,42 @@
+#include "capture/synth_source.h"
+
+#include <catch2/catch.hpp>
+
+namespace dockring {
+
+TEST_CASE("the simulator streams its approach at the frame rate, with truth", "[synth_source]") {
+  SourceOptions o;
+  o.width = 160;
+  o.height = 120;
+  o.fps = 50;
+  std::string error;
+  auto source = SynthSource::open("seed=3,frames=6,negatives=1", o, &error);
+  REQUIRE(source);
+  CHECK(source->live());
+  CHECK(source->frameCount() == 6);
+  const auto start = std::chrono::steady_clock::now();
+  Frame f;
+  int n = 0, withRing = 0;
+  while (source->read(&f) == ReadStatus::Frame) {
+    CHECK(f.image.size() == cv::Size(160, 120));
+    CHECK(f.sequence == n);
+    CHECK(f.timestamp == Approx(n / 50.0));
+    if (source->truth(f.sequence)) ++withRing;
+    ++n;
+  }
+  CHECK(n == 6);
+  CHECK(withRing == 5);
+  // Frame 5 is due 100 ms after frame 0.
+  CHECK(std::chrono::steady_clock::now() - start >= std::chrono::milliseconds(100));
+}
+
+TEST_CASE("bad simulator fields are refused", "[synth_source]") {
+  std::string error;
+  CHECK_FALSE(SynthSource::open("frames=0", {}, &error));
+  CHECK(error.find("bad field 'frames=0'") == 0);
+  CHECK_FALSE(SynthSource::open("colour=red", {}, &error));
+  CHECK_FALSE(SynthSource::open("frames=3,negatives=4", {}, &error));
+  CHECK(error == "negatives exceed frames");
+}
+
+}  // namespace dockring
