@@ -10,7 +10,7 @@ PACKAGES=(build-essential cmake pkg-config
   libopencv-dev libopencv-contrib-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev catch2
   libv4l-dev libaravis-dev libusb-1.0-0-dev aravis-tools-cli aravis-tools libglfw3-dev
-  ffmpeg xvfb xauth imagemagick)
+  ffmpeg xvfb xauth imagemagick xdotool)
 
 install_packages() {
   local missing=()

@@ -1,16 +1,21 @@
 add_library(dockring_app STATIC
+  annotate_command.cpp
   bench_command.cpp
   config_file.cpp
+  default_run.cpp
   demo_scene.cpp
   detect_command.cpp
   devices_command.cpp
   detection_json.cpp
   eval_command.cpp
   pipeline.cpp
+  render_session.cpp
   run_command.cpp
   synth_command.cpp
 )
 target_include_directories(dockring_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(dockring_app PRIVATE
+  DOCKRING_RECORDINGS_DIR="${PROJECT_SOURCE_DIR}/recordings")
 target_link_libraries(dockring_app PUBLIC dockring_bench dockring_capture dockring_detector dockring_eval dockring_synth dockring_ui opencv_videoio opencv_imgcodecs
   nlohmann_json::nlohmann_json CLI11::CLI11)
 

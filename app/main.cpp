@@ -6,7 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/annotate_command.h"
 #include "app/bench_command.h"
+#include "app/default_run.h"
 #include "app/demo_scene.h"
 #include "app/detect_command.h"
 #include "app/detection_json.h"
@@ -67,6 +69,11 @@ void addRunOptions(CLI::App* run, dockring::RunArgs* a) {
   run->add_flag("--no-track", a->noTrack, "Search the full frame every frame");
   run->add_option("--config", a->config, "JSON file of detector options");
   run->add_flag("--quiet", a->quiet, "No stats line each second");
+  run->add_flag("--no-overlay", a->noOverlay, "Sinks get the frames without overlay");
+  run->add_flag("--all-arcs", a->allArcs, "Draw every arc, coloured by quadrant");
+  run->add_flag("--no-hud", a->noHud, "No text lines on the frames");
+  run->add_option("--snapshot-dir", a->snapshotDir, "Window key s writes PNGs here");
+  run->add_option("--record-dir", a->recordDir, "Window key r records MP4s here");
 }
 
 // The embedded default: a drawn docking ring, detected and written out annotated.
@@ -158,7 +165,26 @@ int main(int argc, char** argv) {
   devices->add_flag("--json", devicesJson, "Print the list as JSON");
   devices->add_flag("--fake", devicesFake, "Include Aravis' in-process fake camera");
 
+  dockring::AnnotateArgs annotateArgs;
+  auto* annotate = app.add_subcommand("annotate", "Annotate mission videos: every frame, to MP4 and JSON lines");
+  annotate->add_option("videos", annotateArgs.videos, "Video files")->required();
+  annotate->add_option("--out", annotateArgs.outDir, "Folder for <name>.annotated.mp4 and <name>.jsonl")
+      ->required();
+  annotate->add_option("--config", annotateArgs.config, "JSON file of detector options");
+  annotate->add_flag("--no-track", annotateArgs.noTrack, "Search the full frame every frame");
+  annotate->add_flag("!--progress", annotateArgs.progressBar, "No progress bar, plain lines only");
+
+  bool headless = false;
+  app.add_flag("--headless", headless, "With no subcommand: write the annotated MP4 even with a display");
+  app.footer("With no subcommand, dockring runs the bundled docking approach clip (recordings/) through "
+             "the detector, to a window when there is a display, else to an annotated MP4.");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*annotate) {
+    installStopHandlers();
+    return dockring::runAnnotate(annotateArgs, &g_stopRequested, std::cout, std::cerr);
+  }
 
   if (*run) {
     installStopHandlers();
@@ -183,5 +209,7 @@ int main(int argc, char** argv) {
   if (*eval) return dockring::runEval(evalArgs, std::cout, std::cerr);
 
   if (*detect) return dockring::runDetect(detectArgs, std::cout, std::cerr);
-  return runDemo(demoOut);
+  if (*demo) return runDemo(demoOut);
+  installStopHandlers();
+  return dockring::runDefault(headless, &g_stopRequested, std::cout, std::cerr);
 }

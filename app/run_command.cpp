@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <fstream>
 #include <ostream>
 
@@ -70,7 +71,10 @@ nlohmann::ordered_json runResultToJson(const FrameResult& r, std::chrono::steady
   return j;
 }
 
-int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out, std::ostream& err) {
+int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out, std::ostream& err,
+           RunOutcome* outcome) {
+  RunOutcome unused;
+  RunOutcome& o = outcome ? *outcome : unused;
   SourceOptions sourceOptions = args.sourceOptions;
   std::string error;
   if (!args.size.empty() && !parseSize(args.size, &sourceOptions.width, &sourceOptions.height)) {
@@ -94,12 +98,46 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
   pipeline.maxFrames = args.frames;
   pipeline.maxSeconds = args.duration;
   pipeline.stop = stop;
-  pipeline.keepArcs = false;
   if (const std::string problem = pipeline.Check(); !problem.empty()) {
     err << "dockring run: " << problem << "\n";
     return 2;
   }
   // Outputs are opened before the source, so a bad path costs no capture.
+  std::string reason;
+  if (!args.detections.empty() && !outputPathWritable(args.detections, &reason)) {
+    err << "dockring run: cannot write " << args.detections << " (" << reason << ")\n";
+    return 2;
+  }
+  RenderOptions render;
+  render.sinks = args.sinks;
+  render.layers.allArcs = args.allArcs;
+  render.layers.hud = !args.noHud;
+  render.overlay = !args.noOverlay;
+  render.snapshotDir = args.snapshotDir;
+  render.recordDir = args.recordDir;
+  render.sourceName = args.source;
+  for (const std::string& spec : args.sinks) {
+    if (spec.rfind("mp4:", 0) == 0 && !outputPathWritable(spec.substr(4), &reason)) {
+      err << "dockring run: cannot write " << spec.substr(4) << " (" << reason << ")\n";
+      return 2;
+    }
+  }
+  std::unique_ptr<FrameSource> source = openSource(args.source, sourceOptions, &error);
+  if (!source) {
+    o.error = error;
+    err << "dockring run: " << args.source << ": " << error << "\n";
+    return 1;
+  }
+  for (const std::string& note : source->notes()) err << args.source << ": " << note << "\n";
+  // Files play in the window at their own rate; MP4s keep the source's rate.
+  render.fps = source->fps() > 0 ? source->fps() : 30.0;
+  render.paceWindow = !source->live();
+  std::unique_ptr<RenderSession> session = RenderSession::open(render, &error);
+  if (!session) {
+    err << "dockring run: " << error << "\n";
+    return 2;
+  }
+  pipeline.keepArcs = session->wantsArcs();
   std::ofstream detections;
   if (!args.detections.empty()) {
     detections.open(args.detections, std::ios::out | std::ios::trunc);
@@ -108,12 +146,8 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
       return 2;
     }
   }
-  std::unique_ptr<FrameSource> source = openSource(args.source, sourceOptions, &error);
-  if (!source) {
-    err << "dockring run: " << args.source << ": " << error << "\n";
-    return 1;
-  }
-  for (const std::string& note : source->notes()) err << args.source << ": " << note << "\n";
+  bool sinkFailed = false;
+  double totalMs = 0;
 
   const auto start = std::chrono::steady_clock::now();
   bool writeFailed = false;
@@ -127,6 +161,13 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
             writeFailed = true;
             return false;
           }
+        }
+        totalMs += r.detection.ms.total;
+        o.worstMs = std::max(o.worstMs, r.detection.ms.total);
+        if (args.onProgress) args.onProgress(r.index + 1);
+        if (!session->present(r)) {
+          sinkFailed = !session->error().empty();
+          return false;
         }
         return true;
       },
@@ -144,15 +185,28 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
                 static_cast<long long>(summary.droppedSource),
                 static_cast<long long>(summary.droppedPipeline), summary.latencyMedianMs);
   out << line;
+  const bool closed = session->close();
+  o.frames = summary.framesProcessed;
+  o.found = summary.found;
+  o.seconds = summary.seconds;
+  o.meanMs = summary.framesProcessed > 0 ? totalMs / summary.framesProcessed : 0;
+  for (const std::string& note : session->notes()) err << note << "\n";
+  for (const std::string& output : session->outputs()) out << "output: " << output << "\n";
   if (const std::string stats = source->statistics(); !stats.empty()) {
     out << args.source << ": " << stats << "\n";
   }
   if (writeFailed) {
-    err << "dockring run: writing " << args.detections << " failed (" << std::strerror(errno)
-        << "); the lines before it are whole\n";
+    o.error = "writing " + args.detections + " failed (" + std::strerror(errno) + ")";
+    err << "dockring run: " << o.error << "; the lines before it are whole\n";
+    return 1;
+  }
+  if (sinkFailed || !closed) {
+    o.error = sinkFailed ? session->error() : "an output could not be finished";
+    err << "dockring run: " << o.error << "\n";
     return 1;
   }
   if (summary.sourceFailed) {
+    o.error = summary.error;
     err << "dockring run: " << args.source << ": " << summary.error << "\n";
     return 1;
   }

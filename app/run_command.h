@@ -2,6 +2,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/pipeline.h"
+#include "app/render_session.h"
 #include "capture/frame_source.h"
 
 namespace dockring {
@@ -26,6 +28,21 @@ struct RunArgs {
   bool noTrack = false;               // full-frame search on every frame
   std::string config;                 // JSON file of detector options
   bool quiet = false;                 // no stats line each second
+  bool noOverlay = false;             // sinks get the bare frames
+  bool allArcs = false;               // draw every arc, not only the ring's
+  bool noHud = false;                 // no text lines
+  std::string snapshotDir = ".";      // window key 's' writes here
+  std::string recordDir = ".";        // window key 'r' records here
+  // Called after each processed frame with the count so far (annotate's progress bar).
+  std::function<void(int64_t)> onProgress;
+};
+
+// What a run did, for callers that summarize several (annotate).
+struct RunOutcome {
+  int64_t frames = 0, found = 0;
+  double meanMs = 0, worstMs = 0;  // detector time per frame
+  double seconds = 0;
+  std::string error;  // empty when the run succeeded
 };
 
 // The detections line of one processed frame: the `detect` fields and frame, sequence,
@@ -35,6 +52,7 @@ nlohmann::ordered_json runResultToJson(const FrameResult& r, std::chrono::steady
 
 // Runs until the source ends or fails, a bound, or *stop. Returns the exit code: 0, 1 when the
 // source failed or an output could not be written, 2 for bad arguments (refused before work).
-int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out, std::ostream& err);
+int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out, std::ostream& err,
+           RunOutcome* outcome = nullptr);
 
 }  // namespace dockring

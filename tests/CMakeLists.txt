@@ -8,3 +8,4 @@ set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe
 add_subdirectory(synth)
 add_subdirectory(bench)
 add_subdirectory(capture)
+add_subdirectory(ui)

@@ -1,5 +1,24 @@
+# Drawing what the detector saw, and the sinks that show or store it. The window sink compiles
+# only when GLFW and OpenGL are found.
 add_library(dockring_ui
+  frame_sink.cpp
+  mp4_sink.cpp
   overlay.cpp
+  png_sink.cpp
+  window_input.cpp
 )
 target_include_directories(dockring_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dockring_ui PUBLIC dockring_detector opencv_imgproc)
+target_link_libraries(dockring_ui PUBLIC dockring_detector opencv_imgproc opencv_imgcodecs opencv_videoio)
+
+find_package(glfw3 3.3 QUIET)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL QUIET)
+if(glfw3_FOUND AND OpenGL_FOUND)
+  target_sources(dockring_ui PRIVATE window_sink.cpp)
+  target_link_libraries(dockring_ui PUBLIC glfw OpenGL::GL)
+  target_compile_definitions(dockring_ui PUBLIC DOCKRING_HAVE_WINDOW)
+  set(DOCKRING_WINDOW_FOUND ON PARENT_SCOPE)
+  message(STATUS "dockring: window sink through GLFW")
+else()
+  message(STATUS "dockring: GLFW or OpenGL not found, no window sink")
+endif()

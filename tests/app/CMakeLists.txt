@@ -4,11 +4,13 @@ add_executable(app_tests
   detect_command_test.cpp
   eval_command_test.cpp
   pipeline_test.cpp
+  render_session_test.cpp
   run_command_test.cpp
   synth_command_test.cpp
 )
 target_link_libraries(app_tests PRIVATE dockring_app Catch2::Catch2)
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(app_tests PRIVATE DOCKRING_BINARY="$<TARGET_FILE:dockring>")
 catch_discover_tests(app_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The command line itself, end to end.

@@ -98,7 +98,7 @@ TEST_CASE("bad sources and unwritable outputs are one clear line each", "[run]")
   args.source = "file:" + approachMp4();
   args.detections = "/no/such/dir/d.jsonl";
   CHECK(runRun(args, nullptr, out, err) == 2);
-  CHECK(err.str() == "dockring run: cannot write /no/such/dir/d.jsonl (No such file or directory)\n");
+  CHECK(err.str() == "dockring run: cannot write /no/such/dir/d.jsonl (no folder /no/such/dir)\n");
 
   err.str("");
   args.detections.clear();

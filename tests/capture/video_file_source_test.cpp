@@ -53,7 +53,7 @@ TEST_CASE("every frame of an MP4 is read, in order, with container times", "[vid
   CHECK(source->read(&f) == ReadStatus::End);
 }
 
-TEST_CASE("--start seeks into the file", "[video]") {
+TEST_CASE("seeking with --start begins there", "[video]") {
   SourceOptions o;
   o.startSeconds = 0.5;
   std::string error;

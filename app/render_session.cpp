@@ -1,0 +1,185 @@
+#include "app/render_session.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include <opencv2/imgproc.hpp>
+
+#include "app/detect_command.h"
+#include "ui/mp4_sink.h"
+#include "ui/window_sink.h"
+
+namespace dockring {
+
+std::unique_ptr<RenderSession> RenderSession::open(const RenderOptions& options, std::string* error) {
+  auto session = std::unique_ptr<RenderSession>(new RenderSession);
+  session->options_ = options;
+  session->headless_.layers = options.layers;
+  session->headless_.overlay = options.overlay;
+  for (const std::string& spec : options.sinks) {
+    if (spec == "window") {
+#ifdef DOCKRING_HAVE_WINDOW
+      std::string why;
+      std::unique_ptr<WindowSink> window = WindowSink::open(
+          "dockring: " + options.sourceName, options.paceWindow ? options.fps : 0.0, &why);
+      if (!window) {
+        *error = "window: " + why;
+        return nullptr;
+      }
+      session->window_ = window.get();
+      session->windowSink_ = std::move(window);
+      session->window_->controls().layers = options.layers;
+      session->window_->controls().overlay = options.overlay;
+      continue;
+#else
+      *error = "window: this build has no window sink (GLFW was not found)";
+      return nullptr;
+#endif
+    }
+    std::unique_ptr<FrameSink> sink = makeFileSink(spec, options.fps, error);
+    if (!sink) return nullptr;
+    if (spec != "none") session->sinks_.push_back(std::move(sink));
+  }
+  return session;
+}
+
+RenderSession::~RenderSession() {
+  close();
+}
+
+std::vector<std::string> RenderSession::hudLines(const FrameResult& r) const {
+  char line[200];
+  std::vector<std::string> lines;
+  std::snprintf(line, sizeof line, "%s  frame %lld (seq %lld)", options_.sourceName.c_str(),
+                static_cast<long long>(r.index), static_cast<long long>(r.frame.sequence));
+  lines.push_back(line);
+  std::snprintf(line, sizeof line, "%.1f fps  latency %.1f ms  dropped %lld source / %lld pipeline", fps_,
+                r.latencyMs, static_cast<long long>(r.droppedSource), static_cast<long long>(r.droppedPipeline));
+  lines.push_back(line);
+  if (r.detection.ellipses.empty()) {
+    lines.push_back("no ring");
+  } else {
+    const DetectedEllipse& d = r.detection.ellipses[0];
+    const Ellipse e = canonicalEllipse(d.ellipse);
+    std::snprintf(line, sizeof line, "ring (%.1f, %.1f)  a %.1f  b %.1f  %.1f deg  score %.2f  %s", e.x, e.y,
+                  e.a, e.b, e.angleRad * 180 / M_PI, d.quality, r.fromWindow ? "window" : "full");
+    lines.push_back(line);
+  }
+  const StageTimes& ms = r.detection.ms;
+  std::snprintf(line, sizeof line, "ms: edges %.2f arcs %.2f group %.2f fit %.2f valid %.2f refine %.2f = %.2f",
+                ms.edges, ms.arcs, ms.grouping, ms.fit, ms.validate, ms.refine, ms.total);
+  lines.push_back(line);
+  return lines;
+}
+
+namespace {
+bool sameLayers(const OverlayLayers& a, const OverlayLayers& b) {
+  return a.ellipse == b.ellipse && a.chosenArcs == b.chosenArcs && a.allArcs == b.allArcs && a.hud == b.hud;
+}
+}  // namespace
+
+void RenderSession::annotate(const FrameResult& r, const OverlayLayers& layers) {
+  if (r.frame.image.channels() == 1) {
+    cv::cvtColor(r.frame.image, annotated_, cv::COLOR_GRAY2BGR);
+  } else {
+    r.frame.image.copyTo(annotated_);
+  }
+  drawOverlay(r.detection, r.arcs, layers, hudLines(r), &annotated_);
+}
+
+bool RenderSession::present(const FrameResult& r) {
+  if (framesShown_ > 0) {
+    const double dt = std::chrono::duration<double>(r.done - lastDone_).count();
+    if (dt > 0) fps_ = fps_ == 0 ? 1 / dt : 0.9 * fps_ + 0.1 / dt;
+  }
+  lastDone_ = r.done;
+  ++framesShown_;
+  DisplayControls& controls = window_ ? window_->controls() : headless_;
+  annotate(r, effectiveLayers(controls));
+  for (auto& sink : sinks_) {
+    if (!sink->write(annotated_)) {
+      error_ = sink->describe() + ": " + sink->error();
+      return false;
+    }
+  }
+  if (recording_ && !recording_->write(annotated_)) {
+    error_ = recording_->describe() + ": " + recording_->error();
+    return false;
+  }
+#ifdef DOCKRING_HAVE_WINDOW
+  if (window_) {
+    window_->write(annotated_);
+    if (!handleRequests(r)) return false;
+    // Paused: the pipeline waits here (files: nothing is read; live: the newest frame wins).
+    OverlayLayers drawn = effectiveLayers(controls);
+    while (controls.paused && !controls.stepOne && !controls.quit) {
+      window_->waitEvents(0.05);
+      if (!handleRequests(r)) return false;
+      // A layer toggled while paused redraws the paused frame.
+      if (!sameLayers(effectiveLayers(controls), drawn)) {
+        drawn = effectiveLayers(controls);
+        annotate(r, drawn);
+        window_->show(annotated_);
+      }
+    }
+    controls.stepOne = false;
+    return !controls.quit;
+  }
+#endif
+  return true;
+}
+
+bool RenderSession::handleRequests(const FrameResult& r) {
+  DisplayControls& controls = window_ ? window_->controls() : headless_;
+  namespace fs = std::filesystem;
+  char name[64];
+  if (controls.snapshot) {
+    controls.snapshot = false;
+    std::snprintf(name, sizeof name, "dockring_snapshot_%06lld.png", static_cast<long long>(r.index));
+    const std::string path = (fs::path(options_.snapshotDir) / name).string();
+    std::fprintf(stderr, "%s %s\n", writeImageFile(path, annotated_) ? "snapshot:" : "cannot write snapshot",
+                 path.c_str());
+  }
+  if (controls.toggleRecord) {
+    controls.toggleRecord = false;
+    if (recording_) {
+      recording_->close();
+      std::fprintf(stderr, "recording stopped: %s\n", recording_->describe().c_str());
+      recording_.reset();
+    } else {
+      std::snprintf(name, sizeof name, "dockring_recording_%06lld.mp4", static_cast<long long>(r.index));
+      std::string why;
+      recording_ = Mp4Sink::open((fs::path(options_.recordDir) / name).string(), options_.fps, &why);
+      std::fprintf(stderr, "%s%s\n", recording_ ? "recording: " : "cannot record: ",
+                   recording_ ? recording_->describe().c_str() : why.c_str());
+    }
+  }
+  return !controls.quit;
+}
+
+bool RenderSession::close() {
+  bool ok = true;
+  for (auto& sink : sinks_) ok = sink->close() && ok;
+  if (recording_) ok = recording_->close() && ok;
+  if (windowSink_) windowSink_->close();
+  return ok;
+}
+
+std::vector<std::string> RenderSession::outputs() const {
+  std::vector<std::string> out;
+  for (const auto& sink : sinks_) out.push_back(sink->describe());
+  if (window_) out.push_back("window");
+  return out;
+}
+
+std::vector<std::string> RenderSession::notes() const {
+  std::vector<std::string> out;
+  for (const auto& sink : sinks_) {
+    if (const auto* mp4 = dynamic_cast<const Mp4Sink*>(sink.get()); mp4 && !mp4->note().empty()) {
+      out.push_back(mp4->describe() + ": " + mp4->note());
+    }
+  }
+  return out;
+}
+
+}  // namespace dockring

@@ -1,0 +1,69 @@
+// The render and record side of a run: draws each result's overlay once and hands the frame to
+// every sink; with a window, it also acts on the operator's keys (pause, step, snapshot,
+// record, quit).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/pipeline.h"
+#include "ui/frame_sink.h"
+#include "ui/window_input.h"
+
+namespace dockring {
+
+class WindowSink;
+
+struct RenderOptions {
+  std::vector<std::string> sinks;  // window, mp4:PATH, png:DIR, none
+  double fps = 30;                 // the rate MP4s play at and the window is paced to
+  bool paceWindow = true;          // wait out each frame period in the window (files at speed)
+  OverlayLayers layers;            // what is drawn at the start
+  bool overlay = true;             // draw any overlay at all
+  std::string snapshotDir = ".";   // where 's' writes PNGs
+  std::string recordDir = ".";     // where 'r' starts MP4s
+  std::string sourceName;          // for the HUD
+};
+
+class RenderSession {
+ public:
+  // Opens every sink; null with `error` naming the sink and the reason when one cannot be
+  // opened (nothing has been captured yet then).
+  static std::unique_ptr<RenderSession> open(const RenderOptions& options, std::string* error);
+  ~RenderSession();
+
+  // Draws and shows one result. False when the run should stop: the operator quit or a sink
+  // failed (error() says which and why).
+  bool present(const FrameResult& result);
+
+  // Closes every sink; false when one failed to finish.
+  bool close();
+
+  bool wantsArcs() const { return !sinks_.empty() || window_ != nullptr; }
+  const std::string& error() const { return error_; }
+  // What the sinks wrote, for the summary ("mp4:out.mp4 (300 frames)").
+  std::vector<std::string> outputs() const;
+  // Notes said once (padding to even sizes).
+  std::vector<std::string> notes() const;
+
+ private:
+  RenderSession() = default;
+  std::vector<std::string> hudLines(const FrameResult& r) const;
+  bool handleRequests(const FrameResult& r);
+  void annotate(const FrameResult& r, const OverlayLayers& layers);
+
+  RenderOptions options_;
+  std::vector<std::unique_ptr<FrameSink>> sinks_;
+  std::unique_ptr<FrameSink> windowSink_;  // owns the window
+  WindowSink* window_ = nullptr;           // the same, for its controls
+  std::unique_ptr<FrameSink> recording_;  // started with 'r'
+  DisplayControls headless_;              // the controls when there is no window
+  cv::Mat annotated_;
+  double fps_ = 0;  // processed frames per second, smoothed
+  std::chrono::steady_clock::time_point lastDone_;
+  int64_t framesShown_ = 0;
+  std::string error_;
+};
+
+}  // namespace dockring

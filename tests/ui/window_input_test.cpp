@@ -1,0 +1,38 @@
+#include "ui/window_input.h"
+
+#include <catch2/catch.hpp>
+
+namespace dockring {
+
+TEST_CASE("the keys do what the help says", "[window_input]") {
+  DisplayControls c;
+  applyKey('.', &c);
+  CHECK_FALSE(c.stepOne);  // stepping only when paused
+  applyKey(' ', &c);
+  CHECK(c.paused);
+  applyKey('.', &c);
+  CHECK(c.stepOne);
+  applyKey(' ', &c);
+  CHECK_FALSE(c.paused);
+  applyKey('O', &c);
+  CHECK_FALSE(effectiveLayers(c).ellipse);
+  CHECK_FALSE(effectiveLayers(c).hud);
+  applyKey('O', &c);
+  CHECK(effectiveLayers(c).ellipse);
+  applyKey('A', &c);
+  CHECK(effectiveLayers(c).allArcs);
+  applyKey('H', &c);
+  CHECK_FALSE(effectiveLayers(c).hud);
+  applyKey('S', &c);
+  applyKey('R', &c);
+  CHECK(c.snapshot);
+  CHECK(c.toggleRecord);
+  CHECK_FALSE(c.quit);
+  applyKey('Q', &c);
+  CHECK(c.quit);
+  DisplayControls d;
+  applyKey(256, &d);  // Escape
+  CHECK(d.quit);
+}
+
+}  // namespace dockring
