@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # dockring set-up: installs what a fresh Debian 12 machine lacks, builds, then
-#   ./setup.sh demo   runs the embedded default (a drawn docking ring, detected and annotated)
+#   ./setup.sh demo   runs the default: the bundled approach clip, detected, to a window or an MP4
 #   ./setup.sh test   runs the whole test suite (ctest)
 # Run as root, or as a user who may use sudo, for the package step.
 set -euo pipefail
@@ -34,7 +34,7 @@ case "${1:-}" in
   demo)
     install_packages
     build
-    ./build/dockring demo --out dockring_demo.png
+    ./build/dockring
     ;;
   test)
     install_packages

@@ -14,15 +14,17 @@ namespace dockring {
 
 namespace fs = std::filesystem;
 
-std::string progressLine(const std::string& name, int64_t done, int64_t total, double fps, int width) {
+std::string progressLine(const std::string& name, int64_t done, int64_t total, double fps,
+                         int width) {
   char tail[96];
   std::string bar;
   if (total > 0) {
     const int filled = static_cast<int>(width * std::min<int64_t>(done, total) / total);
     bar = "[" + std::string(filled, '#') + std::string(width - filled, '.') + "]  ";
     const double left = fps > 0 ? (total - done) / fps : 0;
-    std::snprintf(tail, sizeof tail, "%lld/%lld frames  %.1f fps  %d:%02d left", static_cast<long long>(done),
-                  static_cast<long long>(total), fps, static_cast<int>(left) / 60, static_cast<int>(left) % 60);
+    std::snprintf(tail, sizeof tail, "%lld/%lld frames  %.1f fps  %d:%02d left",
+                  static_cast<long long>(done), static_cast<long long>(total), fps,
+                  static_cast<int>(left) / 60, static_cast<int>(left) % 60);
   } else {
     std::snprintf(tail, sizeof tail, "%lld frames  %.1f fps", static_cast<long long>(done), fps);
   }
@@ -39,8 +41,8 @@ struct Row {
 
 void printTable(const std::vector<Row>& rows, std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-32s %8s %8s %10s %10s  %s\n", "video", "frames", "found", "mean ms",
-                "worst ms", "result");
+  std::snprintf(line, sizeof line, "%-32s %8s %8s %10s %10s  %s\n", "video", "frames", "found",
+                "mean ms", "worst ms", "result");
   out << line;
   for (const Row& r : rows) {
     const RunOutcome& o = r.outcome;
@@ -93,7 +95,8 @@ int runAnnotate(const AnnotateArgs& args, const std::atomic<bool>* stop, std::os
       if (!last && now - lastPrint < std::chrono::milliseconds(terminal ? 200 : 2000)) return;
       lastPrint = now;
       const double seconds = std::chrono::duration<double>(now - start).count();
-      const std::string line = progressLine(rows.back().name, done, total, seconds > 0 ? done / seconds : 0, 30);
+      const std::string line =
+          progressLine(rows.back().name, done, total, seconds > 0 ? done / seconds : 0, 30);
       if (terminal) {
         err << "\r" << line << "\033[K" << std::flush;
       } else {

@@ -18,7 +18,8 @@ struct AnnotateArgs {
 };
 
 // A progress line: "name  [#####.....]  120/300 frames  85.2 fps  0:02 left".
-std::string progressLine(const std::string& name, int64_t done, int64_t total, double fps, int width);
+std::string progressLine(const std::string& name, int64_t done, int64_t total, double fps,
+                         int width);
 
 // Returns 0 when every video was annotated, 1 when any failed (each failure said on `err`,
 // the others still run), 2 for bad arguments.

@@ -17,7 +17,8 @@ std::string bundledClip() {
   return (fs::path(dir != nullptr ? dir : DOCKRING_RECORDINGS_DIR) / "approach.mp4").string();
 }
 
-int runDefault(bool forceHeadless, const std::atomic<bool>* stop, std::ostream& out, std::ostream& err) {
+int runDefault(bool forceHeadless, const std::atomic<bool>* stop, std::ostream& out,
+               std::ostream& err) {
   RunArgs args;
   std::error_code ec;
   const std::string clip = bundledClip();
@@ -33,14 +34,17 @@ int runDefault(bool forceHeadless, const std::atomic<bool>* stop, std::ostream& 
   args.quiet = true;
   args.recordDir = dir.string();
   args.snapshotDir = dir.string();
-  err << "dockring: " << args.source << " -> " << (window ? "window (q quits)" : args.sinks[0]) << "\n";
+  err << "dockring: " << args.source << " -> " << (window ? "window (q quits)" : args.sinks[0])
+      << "\n";
   RunOutcome outcome;
   std::ostringstream runOut;
   const int code = runRun(args, stop, runOut, err, &outcome);
   if (code != 0) return code;
   char line[256];
-  std::snprintf(line, sizeof line, "%lld frames, ring found in %.1f%%, %.1f fps, detector %.2f ms a frame\n",
-                static_cast<long long>(outcome.frames), outcome.frames ? 100.0 * outcome.found / outcome.frames : 0.0,
+  std::snprintf(line, sizeof line,
+                "%lld frames, ring found in %.1f%%, %.1f fps, detector %.2f ms a frame\n",
+                static_cast<long long>(outcome.frames),
+                outcome.frames ? 100.0 * outcome.found / outcome.frames : 0.0,
                 outcome.seconds > 0 ? outcome.frames / outcome.seconds : 0.0, outcome.meanMs);
   out << line;
   if (!window) out << "annotated video: " << mp4 << "\n";

@@ -13,6 +13,7 @@ std::string bundledClip();
 
 // Runs the default; prints the summary (frames, found rate, fps, where the output went).
 // `forceHeadless` writes the MP4 even when a display exists. Returns the run's exit code.
-int runDefault(bool forceHeadless, const std::atomic<bool>* stop, std::ostream& out, std::ostream& err);
+int runDefault(bool forceHeadless, const std::atomic<bool>* stop, std::ostream& out,
+               std::ostream& err);
 
 }  // namespace dockring

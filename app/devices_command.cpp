@@ -19,7 +19,10 @@ nlohmann::ordered_json listDevices(bool includeFakeAravis) {
   for (const V4l2DeviceInfo& d : listV4l2Devices(*device)) {
     nlohmann::ordered_json modes = nlohmann::ordered_json::array();
     for (const V4l2Mode& m : d.modes) {
-      modes.push_back({{"format", fourccText(m.fourcc)}, {"width", m.width}, {"height", m.height}, {"fps", m.fps}});
+      modes.push_back({{"format", fourccText(m.fourcc)},
+                       {"width", m.width},
+                       {"height", m.height},
+                       {"fps", m.fps}});
     }
     j["v4l2"].push_back({{"path", d.path},
                          {"card", d.card},
@@ -76,8 +79,8 @@ int runDevices(bool json, bool includeFakeAravis, std::ostream& out) {
     out << "Aravis: no GigE Vision or USB3 Vision cameras\n";
   } else {
     for (const auto& d : j["aravis"]) {
-      out << "aravis:" << d["id"].get<std::string>() << "  " << d["vendor"].get<std::string>() << " "
-          << d["model"].get<std::string>() << " (" << d["protocol"].get<std::string>() << " "
+      out << "aravis:" << d["id"].get<std::string>() << "  " << d["vendor"].get<std::string>()
+          << " " << d["model"].get<std::string>() << " (" << d["protocol"].get<std::string>() << " "
           << d["address"].get<std::string>() << ")\n";
     }
   }

@@ -1,6 +1,6 @@
 // dockring: finds a spacecraft's docking ring in images and video.
-#include <csignal>
 #include <atomic>
+#include <csignal>
 #include <iostream>
 #include <string>
 
@@ -39,7 +39,8 @@ void installStopHandlers() {
 
 void addRunOptions(CLI::App* run, dockring::RunArgs* a) {
   run->add_option("--source", a->source,
-                  "v4l2:/dev/videoN | aravis:ID | file:PATH | images:DIR|GLOB | synth:[seed=S,frames=N,negatives=K,loop]")
+                  "v4l2:/dev/videoN | aravis:ID | file:PATH | images:DIR|GLOB | "
+                  "synth:[seed=S,frames=N,negatives=K,loop]")
       ->capture_default_str();
   run->add_option("--detections", a->detections, "Write one JSON line per processed frame here");
   run->add_option("--sink", a->sinks, "window | mp4:PATH | png:DIR | none (repeatable)");
@@ -48,18 +49,21 @@ void addRunOptions(CLI::App* run, dockring::RunArgs* a) {
   run->add_option("--duration", a->duration, "Stop after this many seconds")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--size", a->size, "Requested frame size WxH (cameras, synth)");
-  run->add_option("--fps", a->sourceOptions.fps, "Requested frame rate (cameras, synth, paced files)")
+  run->add_option("--fps", a->sourceOptions.fps,
+                  "Requested frame rate (cameras, synth, paced files)")
       ->check(CLI::Range(0.0, 1000.0));
   run->add_option("--format", a->sourceOptions.fourcc, "V4L2 pixel format: YUYV, MJPG, GREY, ...");
   run->add_option("--exposure", a->sourceOptions.exposureUs, "Exposure time, microseconds");
   run->add_option("--gain", a->sourceOptions.gain, "Gain, in the camera's units");
-  run->add_flag("--auto-exposure", a->sourceOptions.autoExposure, "Let the camera set the exposure");
+  run->add_flag("--auto-exposure", a->sourceOptions.autoExposure,
+                "Let the camera set the exposure");
   run->add_option("--ctrl", a->controls, "V4L2 control name=value (repeatable)");
   run->add_option("--buffers", a->sourceOptions.buffers, "Driver/stream buffers")
       ->check(CLI::Range(2, 64));
-  run->add_flag("--realtime", a->sourceOptions.realtime,
-                "Files and folders: pace at the frame rate, newest frame wins (default: every frame, "
-                "as fast as possible)");
+  run->add_flag(
+      "--realtime", a->sourceOptions.realtime,
+      "Files and folders: pace at the frame rate, newest frame wins (default: every frame, "
+      "as fast as possible)");
   run->add_option("--start", a->sourceOptions.startSeconds, "Files: start here, seconds")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--frame-timeout", a->sourceOptions.frameTimeoutSeconds,
@@ -166,18 +170,22 @@ int main(int argc, char** argv) {
   devices->add_flag("--fake", devicesFake, "Include Aravis' in-process fake camera");
 
   dockring::AnnotateArgs annotateArgs;
-  auto* annotate = app.add_subcommand("annotate", "Annotate mission videos: every frame, to MP4 and JSON lines");
+  auto* annotate =
+      app.add_subcommand("annotate", "Annotate mission videos: every frame, to MP4 and JSON lines");
   annotate->add_option("videos", annotateArgs.videos, "Video files")->required();
-  annotate->add_option("--out", annotateArgs.outDir, "Folder for <name>.annotated.mp4 and <name>.jsonl")
+  annotate
+      ->add_option("--out", annotateArgs.outDir, "Folder for <name>.annotated.mp4 and <name>.jsonl")
       ->required();
   annotate->add_option("--config", annotateArgs.config, "JSON file of detector options");
   annotate->add_flag("--no-track", annotateArgs.noTrack, "Search the full frame every frame");
   annotate->add_flag("!--progress", annotateArgs.progressBar, "No progress bar, plain lines only");
 
   bool headless = false;
-  app.add_flag("--headless", headless, "With no subcommand: write the annotated MP4 even with a display");
-  app.footer("With no subcommand, dockring runs the bundled docking approach clip (recordings/) through "
-             "the detector, to a window when there is a display, else to an annotated MP4.");
+  app.add_flag("--headless", headless,
+               "With no subcommand: write the annotated MP4 even with a display");
+  app.footer(
+      "With no subcommand, dockring runs the bundled docking approach clip (recordings/) through "
+      "the detector, to a window when there is a display, else to an annotated MP4.");
 
   CLI11_PARSE(app, argc, argv);
 

@@ -126,7 +126,8 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
       r.frame = std::move(c->frame);
       r.droppedSource = c->droppedSource;
       const bool tracking = options.track && options.mode == DetectMode::Ring;
-      r.detection = tracking ? tracker.track(r.frame.image) : detector.detect(r.frame.image, options.mode);
+      r.detection =
+          tracking ? tracker.track(r.frame.image) : detector.detect(r.frame.image, options.mode);
       r.fromWindow = tracking && tracker.answeredFromWindow();
       if (options.keepArcs) {
         copyArcs(tracking ? tracker.detector().arcs() : detector.arcs(),
@@ -170,7 +171,8 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
         consumerDone = true;
         if (!stopping) stop();
       }
-      if (options.maxFrames > 0 && summary.framesProcessed >= options.maxFrames && !stopping) stop();
+      if (options.maxFrames > 0 && summary.framesProcessed >= options.maxFrames && !stopping)
+        stop();
     }
     const Clock::time_point now = Clock::now();
     if (onStats && now - statsAt >= std::chrono::seconds(1)) {

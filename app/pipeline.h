@@ -18,12 +18,12 @@ namespace dockring {
 
 struct PipelineOptions {
   DetectMode mode = DetectMode::Ring;
-  bool track = true;        // ring mode: search around the last ring first (RingTracker)
+  bool track = true;  // ring mode: search around the last ring first (RingTracker)
   DetectorOptions detector;
   TrackingOptions tracking;
-  int64_t maxFrames = 0;    // stop after this many processed frames, 0 = no bound
-  double maxSeconds = 0;    // stop after this long, 0 = no bound
-  bool keepArcs = true;     // copy the frame's arcs into each result (for drawing)
+  int64_t maxFrames = 0;                    // stop after this many processed frames, 0 = no bound
+  double maxSeconds = 0;                    // stop after this long, 0 = no bound
+  bool keepArcs = true;                     // copy the frame's arcs into each result (for drawing)
   const std::atomic<bool>* stop = nullptr;  // set elsewhere (a signal) to end the run
 
   std::string Check() const;

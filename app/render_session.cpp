@@ -11,7 +11,8 @@
 
 namespace dockring {
 
-std::unique_ptr<RenderSession> RenderSession::open(const RenderOptions& options, std::string* error) {
+std::unique_ptr<RenderSession> RenderSession::open(const RenderOptions& options,
+                                                   std::string* error) {
   auto session = std::unique_ptr<RenderSession>(new RenderSession);
   session->options_ = options;
   session->headless_.layers = options.layers;
@@ -53,20 +54,23 @@ std::vector<std::string> RenderSession::hudLines(const FrameResult& r) const {
   std::snprintf(line, sizeof line, "%s  frame %lld (seq %lld)", options_.sourceName.c_str(),
                 static_cast<long long>(r.index), static_cast<long long>(r.frame.sequence));
   lines.push_back(line);
-  std::snprintf(line, sizeof line, "%.1f fps  latency %.1f ms  dropped %lld source / %lld pipeline", fps_,
-                r.latencyMs, static_cast<long long>(r.droppedSource), static_cast<long long>(r.droppedPipeline));
+  std::snprintf(line, sizeof line, "%.1f fps  latency %.1f ms  dropped %lld source / %lld pipeline",
+                fps_, r.latencyMs, static_cast<long long>(r.droppedSource),
+                static_cast<long long>(r.droppedPipeline));
   lines.push_back(line);
   if (r.detection.ellipses.empty()) {
     lines.push_back("no ring");
   } else {
     const DetectedEllipse& d = r.detection.ellipses[0];
     const Ellipse e = canonicalEllipse(d.ellipse);
-    std::snprintf(line, sizeof line, "ring (%.1f, %.1f)  a %.1f  b %.1f  %.1f deg  score %.2f  %s", e.x, e.y,
-                  e.a, e.b, e.angleRad * 180 / M_PI, d.quality, r.fromWindow ? "window" : "full");
+    std::snprintf(line, sizeof line, "ring (%.1f, %.1f)  a %.1f  b %.1f  %.1f deg  score %.2f  %s",
+                  e.x, e.y, e.a, e.b, e.angleRad * 180 / M_PI, d.quality,
+                  r.fromWindow ? "window" : "full");
     lines.push_back(line);
   }
   const StageTimes& ms = r.detection.ms;
-  std::snprintf(line, sizeof line, "ms: edges %.2f arcs %.2f group %.2f fit %.2f valid %.2f refine %.2f = %.2f",
+  std::snprintf(line, sizeof line,
+                "ms: edges %.2f arcs %.2f group %.2f fit %.2f valid %.2f refine %.2f = %.2f",
                 ms.edges, ms.arcs, ms.grouping, ms.fit, ms.validate, ms.refine, ms.total);
   lines.push_back(line);
   return lines;
@@ -74,7 +78,8 @@ std::vector<std::string> RenderSession::hudLines(const FrameResult& r) const {
 
 namespace {
 bool sameLayers(const OverlayLayers& a, const OverlayLayers& b) {
-  return a.ellipse == b.ellipse && a.chosenArcs == b.chosenArcs && a.allArcs == b.allArcs && a.hud == b.hud;
+  return a.ellipse == b.ellipse && a.chosenArcs == b.chosenArcs && a.allArcs == b.allArcs &&
+         a.hud == b.hud;
 }
 }  // namespace
 
@@ -135,9 +140,11 @@ bool RenderSession::handleRequests(const FrameResult& r) {
   char name[64];
   if (controls.snapshot) {
     controls.snapshot = false;
-    std::snprintf(name, sizeof name, "dockring_snapshot_%06lld.png", static_cast<long long>(r.index));
+    std::snprintf(name, sizeof name, "dockring_snapshot_%06lld.png",
+                  static_cast<long long>(r.index));
     const std::string path = (fs::path(options_.snapshotDir) / name).string();
-    std::fprintf(stderr, "%s %s\n", writeImageFile(path, annotated_) ? "snapshot:" : "cannot write snapshot",
+    std::fprintf(stderr, "%s %s\n",
+                 writeImageFile(path, annotated_) ? "snapshot:" : "cannot write snapshot",
                  path.c_str());
   }
   if (controls.toggleRecord) {
@@ -147,9 +154,11 @@ bool RenderSession::handleRequests(const FrameResult& r) {
       std::fprintf(stderr, "recording stopped: %s\n", recording_->describe().c_str());
       recording_.reset();
     } else {
-      std::snprintf(name, sizeof name, "dockring_recording_%06lld.mp4", static_cast<long long>(r.index));
+      std::snprintf(name, sizeof name, "dockring_recording_%06lld.mp4",
+                    static_cast<long long>(r.index));
       std::string why;
-      recording_ = Mp4Sink::open((fs::path(options_.recordDir) / name).string(), options_.fps, &why);
+      recording_ =
+          Mp4Sink::open((fs::path(options_.recordDir) / name).string(), options_.fps, &why);
       std::fprintf(stderr, "%s%s\n", recording_ ? "recording: " : "cannot record: ",
                    recording_ ? recording_->describe().c_str() : why.c_str());
     }

@@ -57,8 +57,8 @@ class RenderSession {
   std::vector<std::unique_ptr<FrameSink>> sinks_;
   std::unique_ptr<FrameSink> windowSink_;  // owns the window
   WindowSink* window_ = nullptr;           // the same, for its controls
-  std::unique_ptr<FrameSink> recording_;  // started with 'r'
-  DisplayControls headless_;              // the controls when there is no window
+  std::unique_ptr<FrameSink> recording_;   // started with 'r'
+  DisplayControls headless_;               // the controls when there is no window
   cv::Mat annotated_;
   double fps_ = 0;  // processed frames per second, smoothed
   std::chrono::steady_clock::time_point lastDone_;

@@ -1,10 +1,10 @@
 #include "app/run_command.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <algorithm>
 #include <fstream>
 #include <ostream>
 
@@ -16,7 +16,8 @@ namespace dockring {
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start, std::chrono::steady_clock::time_point t) {
+double secondsSince(std::chrono::steady_clock::time_point start,
+                    std::chrono::steady_clock::time_point t) {
   return std::round(std::chrono::duration<double>(t - start).count() * 1e6) / 1e6;
 }
 
@@ -53,7 +54,8 @@ void printStats(const std::string& source, const PipelineStats& s, std::ostream&
 
 }  // namespace
 
-nlohmann::ordered_json runResultToJson(const FrameResult& r, std::chrono::steady_clock::time_point start) {
+nlohmann::ordered_json runResultToJson(const FrameResult& r,
+                                       std::chrono::steady_clock::time_point start) {
   nlohmann::ordered_json j;
   j["frame"] = r.index;
   j["sequence"] = r.frame.sequence;
@@ -142,7 +144,8 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
   if (!args.detections.empty()) {
     detections.open(args.detections, std::ios::out | std::ios::trunc);
     if (!detections) {
-      err << "dockring run: cannot write " << args.detections << " (" << std::strerror(errno) << ")\n";
+      err << "dockring run: cannot write " << args.detections << " (" << std::strerror(errno)
+          << ")\n";
       return 2;
     }
   }
@@ -176,14 +179,15 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
       });
 
   char line[320];
-  std::snprintf(line, sizeof line,
-                "%s: %lld frames in, %lld processed, ring found in %lld, %.1f s (%.1f fps), dropped "
-                "%lld at source, %lld in pipeline, latency median %.1f ms\n",
-                args.source.c_str(), static_cast<long long>(summary.framesIn),
-                static_cast<long long>(summary.framesProcessed), static_cast<long long>(summary.found),
-                summary.seconds, summary.seconds > 0 ? summary.framesProcessed / summary.seconds : 0.0,
-                static_cast<long long>(summary.droppedSource),
-                static_cast<long long>(summary.droppedPipeline), summary.latencyMedianMs);
+  std::snprintf(
+      line, sizeof line,
+      "%s: %lld frames in, %lld processed, ring found in %lld, %.1f s (%.1f fps), dropped "
+      "%lld at source, %lld in pipeline, latency median %.1f ms\n",
+      args.source.c_str(), static_cast<long long>(summary.framesIn),
+      static_cast<long long>(summary.framesProcessed), static_cast<long long>(summary.found),
+      summary.seconds, summary.seconds > 0 ? summary.framesProcessed / summary.seconds : 0.0,
+      static_cast<long long>(summary.droppedSource),
+      static_cast<long long>(summary.droppedPipeline), summary.latencyMedianMs);
   out << line;
   const bool closed = session->close();
   o.frames = summary.framesProcessed;

@@ -48,7 +48,8 @@ struct RunOutcome {
 // The detections line of one processed frame: the `detect` fields and frame, sequence,
 // t_source, clock, t_capture, t_done (seconds since `start`), latency_ms, dropped_source,
 // dropped_pipeline, search.
-nlohmann::ordered_json runResultToJson(const FrameResult& r, std::chrono::steady_clock::time_point start);
+nlohmann::ordered_json runResultToJson(const FrameResult& r,
+                                       std::chrono::steady_clock::time_point start);
 
 // Runs until the source ends or fails, a bound, or *stop. Returns the exit code: 0, 1 when the
 // source failed or an output could not be written, 2 for bad arguments (refused before work).

@@ -47,8 +47,8 @@ cv::Mat aravisPixelsToMat(const void* data, size_t size, int width, int height,
   const size_t pixels = static_cast<size_t>(width) * height;
   auto need = [&](size_t bytes) {
     if (size >= bytes && width > 0 && height > 0) return true;
-    *error = "buffer of " + std::to_string(size) + " bytes is short for " +
-             std::to_string(width) + "x" + std::to_string(height);
+    *error = "buffer of " + std::to_string(size) + " bytes is short for " + std::to_string(width) +
+             "x" + std::to_string(height);
     return false;
   };
   void* p = const_cast<void*>(data);
@@ -75,15 +75,15 @@ cv::Mat aravisPixelsToMat(const void* data, size_t size, int width, int height,
   } else {
     char hex[16];
     std::snprintf(hex, sizeof hex, "0x%08x", pixelFormat);
-    *error = std::string("pixel format ") + hex + " is not supported (Mono8/10/12/16, Bayer8, RGB8)";
+    *error =
+        std::string("pixel format ") + hex + " is not supported (Mono8/10/12/16, Bayer8, RGB8)";
     return {};
   }
   return out;
 }
 
 std::unique_ptr<AravisSource> AravisSource::open(const std::string& id,
-                                                 const SourceOptions& options,
-                                                 std::string* error) {
+                                                 const SourceOptions& options, std::string* error) {
   if (id.rfind("Fake", 0) == 0) arv_enable_interface("Fake");
   GError* gerror = nullptr;
   auto source = std::unique_ptr<AravisSource>(new AravisSource);
@@ -151,9 +151,8 @@ bool AravisSource::configure(const SourceOptions& options, std::string* error) {
   takeError(&gerror, &message);
   const char* format = arv_camera_get_pixel_format_as_string(camera_, &gerror);
   takeError(&gerror, &message);
-  notes_.push_back(std::to_string(w) + "x" + std::to_string(h) + " " +
-                   (format ? format : "?") + " at " + std::to_string(fps_) + " fps" +
-                   (gigE_ ? " (GigE Vision)" : ""));
+  notes_.push_back(std::to_string(w) + "x" + std::to_string(h) + " " + (format ? format : "?") +
+                   " at " + std::to_string(fps_) + " fps" + (gigE_ ? " (GigE Vision)" : ""));
   return true;
 }
 
@@ -175,7 +174,8 @@ bool AravisSource::startStream(int buffers, std::string* error) {
     return false;
   }
   payloadBytes_ = static_cast<size_t>(payload);
-  for (int i = 0; i < buffers; ++i) arv_stream_push_buffer(stream_, arv_buffer_new(payload, nullptr));
+  for (int i = 0; i < buffers; ++i)
+    arv_stream_push_buffer(stream_, arv_buffer_new(payload, nullptr));
   arv_camera_start_acquisition(camera_, &gerror);
   if (takeError(&gerror, &message)) {
     *error = "cannot start acquisition (" + message + ")";

@@ -22,9 +22,9 @@ enum class FrameClock {
 const char* frameClockName(FrameClock clock);
 
 struct Frame {
-  cv::Mat image;          // 8-bit gray or BGR, owned by the frame
-  int64_t sequence = 0;   // the source's own frame number (driver sequence, camera frame id)
-  double timestamp = 0;   // seconds on `clock`
+  cv::Mat image;         // 8-bit gray or BGR, owned by the frame
+  int64_t sequence = 0;  // the source's own frame number (driver sequence, camera frame id)
+  double timestamp = 0;  // seconds on `clock`
   FrameClock clock = FrameClock::None;
   std::chrono::steady_clock::time_point received;  // host time it left the source
   int64_t droppedBefore = 0;  // frames the source lost just before this one (sequence gaps)

@@ -13,17 +13,17 @@ namespace dockring {
 
 // What the user asked of a source; each backend takes what applies to it.
 struct SourceOptions {
-  int width = 0;            // requested frame size, 0 = the source's default
+  int width = 0;  // requested frame size, 0 = the source's default
   int height = 0;
-  double fps = 0;           // requested frame rate, 0 = default (synth: 30)
-  std::string fourcc;       // V4L2 pixel format ("YUYV", "MJPG", "GREY"), empty = best offered
-  double exposureUs = -1;   // exposure time in microseconds, < 0 = leave as is
-  double gain = -1;         // analogue gain (camera units), < 0 = leave as is
+  double fps = 0;             // requested frame rate, 0 = default (synth: 30)
+  std::string fourcc;         // V4L2 pixel format ("YUYV", "MJPG", "GREY"), empty = best offered
+  double exposureUs = -1;     // exposure time in microseconds, < 0 = leave as is
+  double gain = -1;           // analogue gain (camera units), < 0 = leave as is
   bool autoExposure = false;  // switch the camera's automatic exposure on
   std::vector<std::pair<std::string, std::string>> controls;  // generic name=value (V4L2)
-  bool realtime = false;    // files and image folders: pace at their frame rate (live-like)
-  double startSeconds = 0;  // files: seek here first
-  int buffers = 4;          // driver / stream buffers in the ring
+  bool realtime = false;           // files and image folders: pace at their frame rate (live-like)
+  double startSeconds = 0;         // files: seek here first
+  int buffers = 4;                 // driver / stream buffers in the ring
   double frameTimeoutSeconds = 5;  // live sources: no frame for this long is a lost camera
 
   std::string Check() const;

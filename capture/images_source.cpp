@@ -16,10 +16,11 @@ namespace fs = std::filesystem;
 namespace {
 
 bool isImageName(const fs::path& p) {
-  static const std::set<std::string> kExtensions = {".png", ".jpg",  ".jpeg", ".bmp", ".tif",
+  static const std::set<std::string> kExtensions = {".png",  ".jpg", ".jpeg", ".bmp", ".tif",
                                                     ".tiff", ".pgm", ".ppm",  ".pnm", ".webp"};
   std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return kExtensions.count(ext) > 0;
 }
 
@@ -49,8 +50,7 @@ std::vector<std::string> listImages(const std::string& pattern) {
 }
 
 std::unique_ptr<ImagesSource> ImagesSource::open(const std::string& pattern,
-                                                 const SourceOptions& options,
-                                                 std::string* error) {
+                                                 const SourceOptions& options, std::string* error) {
   auto source = std::unique_ptr<ImagesSource>(new ImagesSource);
   source->paths_ = listImages(pattern);
   if (source->paths_.empty()) {

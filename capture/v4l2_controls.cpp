@@ -14,7 +14,8 @@ namespace {
 uint32_t wellKnownControl(const std::string& key) {
   if (key == "gain") return V4L2_CID_GAIN;
   if (key == "auto_exposure" || key == "exposure_auto") return V4L2_CID_EXPOSURE_AUTO;
-  if (key == "exposure_time_absolute" || key == "exposure_absolute") return V4L2_CID_EXPOSURE_ABSOLUTE;
+  if (key == "exposure_time_absolute" || key == "exposure_absolute")
+    return V4L2_CID_EXPOSURE_ABSOLUTE;
   return 0;
 }
 
@@ -24,7 +25,8 @@ void forEachControl(V4l2Device& device, int fd, Visit visit) {
   v4l2_queryctrl q{};
   q.id = V4L2_CTRL_FLAG_NEXT_CTRL;
   while (xioctl(device, fd, VIDIOC_QUERYCTRL, &q) == 0) {
-    if (!(q.flags & V4L2_CTRL_FLAG_DISABLED) && q.type != V4L2_CTRL_TYPE_CTRL_CLASS && visit(q)) return;
+    if (!(q.flags & V4L2_CTRL_FLAG_DISABLED) && q.type != V4L2_CTRL_TYPE_CTRL_CLASS && visit(q))
+      return;
     q.id |= V4L2_CTRL_FLAG_NEXT_CTRL;
   }
 }
@@ -74,7 +76,8 @@ std::string setV4l2Control(V4l2Device& device, int fd, const std::string& name,
   bool have = false;
   if (const uint32_t id = wellKnownControl(key)) {
     found.id = id;
-    have = xioctl(device, fd, VIDIOC_QUERYCTRL, &found) == 0 && !(found.flags & V4L2_CTRL_FLAG_DISABLED);
+    have = xioctl(device, fd, VIDIOC_QUERYCTRL, &found) == 0 &&
+           !(found.flags & V4L2_CTRL_FLAG_DISABLED);
   }
   if (!have) {
     forEachControl(device, fd, [&](const v4l2_queryctrl& q) {
@@ -85,12 +88,14 @@ std::string setV4l2Control(V4l2Device& device, int fd, const std::string& name,
   }
   if (!have) {
     std::string known;
-    for (const std::string& k : listV4l2Controls(device, fd)) known += (known.empty() ? "" : ", ") + k;
+    for (const std::string& k : listV4l2Controls(device, fd))
+      known += (known.empty() ? "" : ", ") + k;
     return "no such control (the device has: " + (known.empty() ? "none" : known) + ")";
   }
   if (found.flags & V4L2_CTRL_FLAG_READ_ONLY) return "the control is read-only";
   if (v < found.minimum || v > found.maximum) {
-    return "out of range [" + std::to_string(found.minimum) + ", " + std::to_string(found.maximum) + "]";
+    return "out of range [" + std::to_string(found.minimum) + ", " + std::to_string(found.maximum) +
+           "]";
   }
   v4l2_control c{};
   c.id = found.id;

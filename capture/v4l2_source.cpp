@@ -51,7 +51,8 @@ void addRates(V4l2Device& device, int fd, V4l2Mode* mode) {
   iv.height = mode->height;
   for (iv.index = 0; xioctl(device, fd, VIDIOC_ENUM_FRAMEINTERVALS, &iv) == 0; ++iv.index) {
     if (iv.type == V4L2_FRMIVAL_TYPE_DISCRETE) {
-      if (iv.discrete.numerator > 0) mode->fps.push_back(double(iv.discrete.denominator) / iv.discrete.numerator);
+      if (iv.discrete.numerator > 0)
+        mode->fps.push_back(double(iv.discrete.denominator) / iv.discrete.numerator);
     } else {
       const v4l2_fract& fast = iv.stepwise.min;  // shortest interval
       const v4l2_fract& slow = iv.stepwise.max;
@@ -94,7 +95,8 @@ std::vector<V4l2Mode> enumerateModes(V4l2Device& device, int fd) {
       } else {
         const auto& s = size.stepwise;
         modes.push_back({fmt.pixelformat, int(s.min_width), int(s.min_height), {}});
-        if (s.min_width <= 640 && s.max_width >= 640 && s.min_height <= 480 && s.max_height >= 480) {
+        if (s.min_width <= 640 && s.max_width >= 640 && s.min_height <= 480 &&
+            s.max_height >= 480) {
           modes.push_back({fmt.pixelformat, 640, 480, {}});
         }
         modes.push_back({fmt.pixelformat, int(s.max_width), int(s.max_height), {}});
@@ -120,8 +122,8 @@ V4l2Mode chooseMode(const std::vector<V4l2Mode>& modes, uint32_t fourcc, int wid
   V4l2Mode best;
   double bestCost = 1e18;
   for (const V4l2Mode& m : modes) {
-    const double cost = formatRank(m.fourcc) * 1e9 + std::abs(m.width - wantW) +
-                        std::abs(m.height - wantH);
+    const double cost =
+        formatRank(m.fourcc) * 1e9 + std::abs(m.width - wantW) + std::abs(m.height - wantH);
     if (cost < bestCost) {
       bestCost = cost;
       best = m;
@@ -129,16 +131,15 @@ V4l2Mode chooseMode(const std::vector<V4l2Mode>& modes, uint32_t fourcc, int wid
   }
   if (!best.fps.empty()) {
     const double want = fps > 0 ? fps : 30.0;
-    const double rate = *std::min_element(best.fps.begin(), best.fps.end(), [&](double a, double b) {
-      return std::abs(a - want) < std::abs(b - want);
-    });
+    const double rate = *std::min_element(
+        best.fps.begin(), best.fps.end(),
+        [&](double a, double b) { return std::abs(a - want) < std::abs(b - want); });
     best.fps = {rate};
   }
   return best;
 }
 
-std::unique_ptr<V4l2Source> V4l2Source::open(const std::string& path,
-                                             const SourceOptions& options,
+std::unique_ptr<V4l2Source> V4l2Source::open(const std::string& path, const SourceOptions& options,
                                              std::unique_ptr<V4l2Device> device,
                                              std::string* error) {
   auto source = std::unique_ptr<V4l2Source>(new V4l2Source);
@@ -147,7 +148,7 @@ std::unique_ptr<V4l2Source> V4l2Source::open(const std::string& path,
   source->fd_ = source->device_->open(path.c_str());
   if (source->fd_ < 0) {
     const int e = errno;
-    *error = e == ENOENT  ? "no such device"
+    *error = e == ENOENT   ? "no such device"
              : e == EACCES ? "permission denied (is the user in group 'video'?)"
              : e == EBUSY  ? "device busy (another program is using it)"
                            : "cannot open (" + errnoText(e) + ")";
@@ -158,9 +159,11 @@ std::unique_ptr<V4l2Source> V4l2Source::open(const std::string& path,
     *error = "not a V4L2 device (VIDIOC_QUERYCAP: " + errnoText(errno) + ")";
     return nullptr;
   }
-  const uint32_t caps = (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
+  const uint32_t caps =
+      (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
   if (!(caps & V4L2_CAP_VIDEO_CAPTURE)) {
-    *error = std::string("not a video capture device (") + reinterpret_cast<const char*>(cap.card) + ")";
+    *error =
+        std::string("not a video capture device (") + reinterpret_cast<const char*>(cap.card) + ")";
     return nullptr;
   }
   if (!(caps & V4L2_CAP_STREAMING)) {
@@ -169,7 +172,8 @@ std::unique_ptr<V4l2Source> V4l2Source::open(const std::string& path,
   }
   if (!source->negotiate(options, error)) return nullptr;
   if (!source->applyControls(options, error)) return nullptr;
-  source->convert_ = v4lconvert_create_with_dev_ops(source->fd_, source->device_.get(), &kConvertOps);
+  source->convert_ =
+      v4lconvert_create_with_dev_ops(source->fd_, source->device_.get(), &kConvertOps);
   if (source->convert_ == nullptr) {
     *error = "libv4lconvert cannot be set up for this device";
     return nullptr;
@@ -219,11 +223,14 @@ bool V4l2Source::negotiate(const SourceOptions& options, std::string* error) {
   v4l2_streamparm parm{};
   parm.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
   if (!chosen.fps.empty()) {
-    parm.parm.capture.timeperframe = {1000, static_cast<uint32_t>(std::lround(chosen.fps[0] * 1000))};
+    parm.parm.capture.timeperframe = {1000,
+                                      static_cast<uint32_t>(std::lround(chosen.fps[0] * 1000))};
     xioctl(*device_, fd_, VIDIOC_S_PARM, &parm);
   }
-  if (xioctl(*device_, fd_, VIDIOC_G_PARM, &parm) == 0 && parm.parm.capture.timeperframe.numerator > 0) {
-    fps_ = double(parm.parm.capture.timeperframe.denominator) / parm.parm.capture.timeperframe.numerator;
+  if (xioctl(*device_, fd_, VIDIOC_G_PARM, &parm) == 0 &&
+      parm.parm.capture.timeperframe.numerator > 0) {
+    fps_ = double(parm.parm.capture.timeperframe.denominator) /
+           parm.parm.capture.timeperframe.numerator;
   } else if (!chosen.fps.empty()) {
     fps_ = chosen.fps[0];
   }
@@ -248,7 +255,8 @@ bool V4l2Source::applyControls(const SourceOptions& options, std::string* error)
   } else if (options.exposureUs >= 0) {
     controls.push_back({"auto_exposure", std::to_string(V4L2_EXPOSURE_MANUAL)});
     // V4L2's absolute exposure is in units of 100 us.
-    controls.push_back({"exposure_time_absolute", std::to_string(std::lround(options.exposureUs / 100.0))});
+    controls.push_back(
+        {"exposure_time_absolute", std::to_string(std::lround(options.exposureUs / 100.0))});
   }
   if (options.gain >= 0) controls.push_back({"gain", std::to_string(std::lround(options.gain))});
   for (const auto& c : options.controls) controls.push_back(c);
@@ -339,8 +347,9 @@ bool V4l2Source::convert(const uint8_t* data, size_t size, cv::Mat* out, std::st
 ReadStatus V4l2Source::read(Frame* frame) {
   frame->image.release();
   const auto lost = [&](int e) {
-    return fail(e == ENODEV || e == EIO || e == ENXIO ? "device lost (" + errnoText(e) + ": unplugged?)"
-                                                      : "VIDIOC_DQBUF failed (" + errnoText(e) + ")");
+    return fail(e == ENODEV || e == EIO || e == ENXIO
+                    ? "device lost (" + errnoText(e) + ": unplugged?)"
+                    : "VIDIOC_DQBUF failed (" + errnoText(e) + ")");
   };
   const int ready = device_->poll(fd_, 500);
   if (ready < 0 && errno != EINTR) return lost(errno);
@@ -349,7 +358,8 @@ ReadStatus V4l2Source::read(Frame* frame) {
   buf.memory = V4L2_MEMORY_MMAP;
   if (ready <= 0 || xioctl(*device_, fd_, VIDIOC_DQBUF, &buf) < 0) {
     if (ready > 0 && errno != EAGAIN) return lost(errno);
-    if (std::chrono::steady_clock::now() - lastFrameAt_ > std::chrono::duration<double>(timeoutSeconds_)) {
+    if (std::chrono::steady_clock::now() - lastFrameAt_ >
+        std::chrono::duration<double>(timeoutSeconds_)) {
       return fail("no frame for " + std::to_string(static_cast<int>(timeoutSeconds_)) + " s");
     }
     return ReadStatus::Frame;  // nothing yet
@@ -361,8 +371,9 @@ ReadStatus V4l2Source::read(Frame* frame) {
                 std::to_string(buffers_.size()));
   }
   const bool corrupt = buf.flags & V4L2_BUF_FLAG_ERROR;
-  if (!corrupt && convert(static_cast<const uint8_t*>(buffers_[buf.index].start),
-                          std::min<size_t>(buf.bytesused, buffers_[buf.index].length), &frame->image, &why)) {
+  if (!corrupt &&
+      convert(static_cast<const uint8_t*>(buffers_[buf.index].start),
+              std::min<size_t>(buf.bytesused, buffers_[buf.index].length), &frame->image, &why)) {
     frame->droppedBefore = haveLastSequence_ ? frameIdGap(lastSequence_, buf.sequence, false) : 0;
     haveLastSequence_ = true;
     lastSequence_ = buf.sequence;
@@ -405,7 +416,8 @@ std::vector<V4l2DeviceInfo> listV4l2Devices(V4l2Device& device, const std::strin
       info.card = reinterpret_cast<const char*>(cap.card);
       info.driver = reinterpret_cast<const char*>(cap.driver);
       info.bus = reinterpret_cast<const char*>(cap.bus_info);
-      const uint32_t caps = (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
+      const uint32_t caps =
+          (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
       info.capture = (caps & V4L2_CAP_VIDEO_CAPTURE) && (caps & V4L2_CAP_STREAMING);
       if (info.capture) info.modes = enumerateModes(device, fd);
     }

@@ -38,8 +38,7 @@ class V4l2Source : public FrameSource {
  public:
   // Opens `path` through `device` (null: the real libv4l2 device).
   static std::unique_ptr<V4l2Source> open(const std::string& path, const SourceOptions& options,
-                                          std::unique_ptr<V4l2Device> device,
-                                          std::string* error);
+                                          std::unique_ptr<V4l2Device> device, std::string* error);
   ~V4l2Source() override;
 
   ReadStatus read(Frame* frame) override;

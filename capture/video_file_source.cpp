@@ -76,9 +76,7 @@ ReadStatus VideoFileSource::read(Frame* frame) {
   }
   const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
   frame->sequence = firstFrame_ + read_;
-  frame->timestamp = std::isfinite(ms) ? ms / 1000.0
-                     : fps_ > 0        ? frame->sequence / fps_
-                                       : 0.0;
+  frame->timestamp = std::isfinite(ms) ? ms / 1000.0 : fps_ > 0 ? frame->sequence / fps_ : 0.0;
   frame->clock = FrameClock::Container;
   ++read_;
   if (realtime_ && fps_ > 0) {

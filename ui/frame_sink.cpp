@@ -34,7 +34,8 @@ bool outputPathWritable(const std::string& path, std::string* reason) {
 
 std::unique_ptr<FrameSink> makeFileSink(const std::string& spec, double fps, std::string* error) {
   if (spec == "none") return std::make_unique<NullSink>();
-  if (spec.rfind("mp4:", 0) == 0 && spec.size() > 4) return Mp4Sink::open(spec.substr(4), fps, error);
+  if (spec.rfind("mp4:", 0) == 0 && spec.size() > 4)
+    return Mp4Sink::open(spec.substr(4), fps, error);
   if (spec.rfind("png:", 0) == 0 && spec.size() > 4) return PngSink::open(spec.substr(4), error);
   *error = "unknown sink '" + spec + "' (window, mp4:PATH, png:DIR, none)";
   return nullptr;

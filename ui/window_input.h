@@ -7,11 +7,11 @@ namespace dockring {
 
 struct DisplayControls {
   bool paused = false;
-  bool stepOne = false;      // show one more frame, then pause again
+  bool stepOne = false;  // show one more frame, then pause again
   bool quit = false;
-  bool snapshot = false;     // save the shown frame as PNG (consumed by the caller)
-  bool toggleRecord = false; // start or stop an MP4 recording (consumed by the caller)
-  bool overlay = true;       // every overlay layer at once
+  bool snapshot = false;      // save the shown frame as PNG (consumed by the caller)
+  bool toggleRecord = false;  // start or stop an MP4 recording (consumed by the caller)
+  bool overlay = true;        // every overlay layer at once
   OverlayLayers layers;
 };
 

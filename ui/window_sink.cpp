@@ -93,7 +93,8 @@ bool WindowSink::write(const cv::Mat& frame) {
     error_ = "the window is closed";
     return false;
   }
-  std::this_thread::sleep_until(lastShown_ + std::chrono::duration_cast<std::chrono::nanoseconds>(period_));
+  std::this_thread::sleep_until(lastShown_ +
+                                std::chrono::duration_cast<std::chrono::nanoseconds>(period_));
   lastShown_ = std::chrono::steady_clock::now();
   show(frame);
   glfwPollEvents();

@@ -61,7 +61,8 @@ TEST_CASE("a file-like source has every frame processed, in order", "[pipeline]"
   CHECK_FALSE(s.sourceFailed);
 }
 
-TEST_CASE("a live source and a slow consumer: the newest frame wins, drops are counted", "[pipeline]") {
+TEST_CASE("a live source and a slow consumer: the newest frame wins, drops are counted",
+          "[pipeline]") {
   ScriptedSource source(80, true, std::chrono::microseconds(1000));
   int64_t lastSequence = -1, lastDropped = 0;
   const RunSummary s = runPipeline(source, {}, [&](const FrameResult& r) {

@@ -63,8 +63,12 @@ std::vector<nlohmann::json> readLines(const fs::path& p) {
 
 std::string probeFrames(const fs::path& mp4) {
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(
-      popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=codec_name,nb_read_frames "
-             "-of csv=p=0 " + mp4.string()).c_str(), "r"),
+      popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+             "stream=codec_name,nb_read_frames "
+             "-of csv=p=0 " +
+             mp4.string())
+                .c_str(),
+            "r"),
       pclose);
   char buffer[128] = {0};
   if (!pipe || !fgets(buffer, sizeof buffer, pipe.get())) return "";
@@ -92,7 +96,8 @@ TEST_CASE("each PNG holds the overlay of its detections line", "[render]") {
   REQUIRE(lines.size() == 24);
   int withRing = 0;
   for (const auto& line : lines) {
-    const cv::Mat png = cv::imread((kDir / "png" / cv::format("%06d.png", line["frame"].get<int>())).string());
+    const cv::Mat png =
+        cv::imread((kDir / "png" / cv::format("%06d.png", line["frame"].get<int>())).string());
     REQUIRE(!png.empty());
     if (line["ellipses"].empty()) {
       CHECK(greenPixels(png) == 0);
@@ -109,11 +114,13 @@ TEST_CASE("SIGINT mid-recording leaves a playable MP4 with every frame written",
   const fs::path mp4 = kDir / "interrupted.mp4", detections = kDir / "interrupted.jsonl";
   fs::remove(mp4);
   fs::remove(detections);
-  test::ChildProcess run({DOCKRING_BINARY, "run", "--quiet", "--source", "synth:loop", "--size", "320x240",
-                          "--sink", "mp4:" + mp4.string(), "--detections", detections.string()},
-                         "/dev/null", (kDir / "interrupted.err").string());
+  test::ChildProcess run(
+      {DOCKRING_BINARY, "run", "--quiet", "--source", "synth:loop", "--size", "320x240", "--sink",
+       "mp4:" + mp4.string(), "--detections", detections.string()},
+      "/dev/null", (kDir / "interrupted.err").string());
   REQUIRE(run.started());
-  for (int i = 0; i < 200 && readLines(detections).size() < 20; ++i) std::this_thread::sleep_for(50ms);
+  for (int i = 0; i < 200 && readLines(detections).size() < 20; ++i)
+    std::this_thread::sleep_for(50ms);
   run.signal(SIGINT);
   CHECK(run.wait(10s) == 0);
   const size_t frames = readLines(detections).size();

@@ -59,10 +59,12 @@ TEST_CASE("run over an MP4 processes every frame, as detect does on the same fra
     CHECK(line["frame"] == i);
     CHECK(line["image"] == cv::format("%04d.png", i));
     CHECK(line["dropped_pipeline"] == 0);
-    for (const char* key : {"t_source", "t_capture", "t_done", "latency_ms", "dropped_source", "clock"}) {
+    for (const char* key :
+         {"t_source", "t_capture", "t_done", "latency_ms", "dropped_source", "clock"}) {
       CHECK(line.contains(key));
     }
-    const auto expected = detectionToJson("", frame.cols, frame.rows, detector.detect(frame, DetectMode::Ring));
+    const auto expected =
+        detectionToJson("", frame.cols, frame.rows, detector.detect(frame, DetectMode::Ring));
     CHECK(line["ellipses"] == nlohmann::json::parse(expected["ellipses"].dump()));
     found += !line["ellipses"].empty();
   }
@@ -72,7 +74,9 @@ TEST_CASE("run over an MP4 processes every frame, as detect does on the same fra
 
 TEST_CASE("a truncated video ends with the error, the frames before it written", "[run]") {
   const std::string fast = (kDir / "fast.mp4").string();
-  REQUIRE(std::system(("ffmpeg -v error -y -i " + approachMp4() + " -c copy -movflags +faststart " + fast).c_str()) == 0);
+  REQUIRE(std::system(
+              ("ffmpeg -v error -y -i " + approachMp4() + " -c copy -movflags +faststart " + fast)
+                  .c_str()) == 0);
   const std::string cut = (kDir / "cut.mp4").string();
   test::truncatedCopy(fast, cut, 0.5);
   RunArgs args;
@@ -83,8 +87,9 @@ TEST_CASE("a truncated video ends with the error, the frames before it written",
   CHECK(runRun(args, nullptr, out, err) == 1);
   const auto lines = readLines(args.detections);
   CHECK(lines.size() > 3);
-  CHECK(err.str().find("dockring run: file:" + cut + ": the stream ends after " + std::to_string(lines.size()) +
-                       " of 30 frames (truncated or corrupt)") != std::string::npos);
+  CHECK(err.str().find("dockring run: file:" + cut + ": the stream ends after " +
+                       std::to_string(lines.size()) + " of 30 frames (truncated or corrupt)") !=
+        std::string::npos);
 }
 
 TEST_CASE("bad sources and unwritable outputs are one clear line each", "[run]") {

@@ -44,10 +44,12 @@ void drawRing(ArvBuffer* buffer, void*, guint32, guint32, ArvPixelFormat format)
 class FakeGigECamera {
  public:
   explicit FakeGigECamera(const std::string& serial) : serial_(serial) {
-    const char* argv[] = {"arv-fake-gv-camera-0.8", "-i", "127.0.0.1", "-s", serial.c_str(), nullptr};
+    const char* argv[] = {"arv-fake-gv-camera-0.8", "-i",   "127.0.0.1", "-s",
+                          serial.c_str(),           nullptr};
     REQUIRE(posix_spawnp(&pid_, argv[0], nullptr, nullptr, const_cast<char**>(argv), environ) == 0);
     // Up when Aravis lists it.
-    for (int i = 0; i < 50 && !listed(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    for (int i = 0; i < 50 && !listed(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
     REQUIRE(listed());
   }
   ~FakeGigECamera() { kill(); }
@@ -96,13 +98,15 @@ const fs::path kDir = fs::temp_directory_path() / "dockring_aravis_test";
 
 }  // namespace
 
-TEST_CASE("Aravis' in-process fake camera streams a drawn ring that the detector finds", "[aravis]") {
+TEST_CASE("Aravis' in-process fake camera streams a drawn ring that the detector finds",
+          "[aravis]") {
   std::string error;
   auto source = AravisSource::open("Fake_1", {}, &error);
   REQUIRE(source);
   ArvDevice* device = arv_camera_get_device(source->camera());
   REQUIRE(ARV_IS_FAKE_DEVICE(device));
-  arv_fake_camera_set_fill_pattern(arv_fake_device_get_fake_camera(ARV_FAKE_DEVICE(device)), drawRing, nullptr);
+  arv_fake_camera_set_fill_pattern(arv_fake_device_get_fake_camera(ARV_FAKE_DEVICE(device)),
+                                   drawRing, nullptr);
   EllipseDetector detector;
   int frames = 0, found = 0;
   Frame f;
@@ -130,11 +134,13 @@ TEST_CASE("an unknown Aravis camera is a clear error", "[aravis]") {
   CHECK(error.find("no such camera") == 0);
 }
 
-TEST_CASE("dockring run grabs from the GigE fake camera on loopback without failures", "[aravis][gige]") {
+TEST_CASE("dockring run grabs from the GigE fake camera on loopback without failures",
+          "[aravis][gige]") {
   fs::create_directories(kDir);
   FakeGigECamera camera("DR01");
   const fs::path detections = kDir / "gige.jsonl", out = kDir / "gige.out", err = kDir / "gige.err";
-  const std::string cmd = std::string(DOCKRING_BINARY) + " run --quiet --source aravis:" + camera.id() +
+  const std::string cmd = std::string(DOCKRING_BINARY) +
+                          " run --quiet --source aravis:" + camera.id() +
                           " --frames 40 --detections " + detections.string() + " >" + out.string() +
                           " 2>" + err.string();
   REQUIRE(std::system(cmd.c_str()) == 0);
@@ -145,13 +151,15 @@ TEST_CASE("dockring run grabs from the GigE fake camera on loopback without fail
   CHECK(summary.find(", failures 0,") != std::string::npos);
 }
 
-TEST_CASE("killing the GigE camera mid-run ends the run with the error, frames so far kept", "[aravis][gige]") {
+TEST_CASE("killing the GigE camera mid-run ends the run with the error, frames so far kept",
+          "[aravis][gige]") {
   fs::create_directories(kDir);
   FakeGigECamera camera("DR02");
   const fs::path detections = kDir / "killed.jsonl", err = kDir / "killed.err";
   fs::remove(detections);
-  const std::string cmd = std::string(DOCKRING_BINARY) + " run --quiet --frame-timeout 2 --source aravis:" +
-                          camera.id() + " --detections " + detections.string() + " >/dev/null 2>" + err.string();
+  const std::string cmd = std::string(DOCKRING_BINARY) +
+                          " run --quiet --frame-timeout 2 --source aravis:" + camera.id() +
+                          " --detections " + detections.string() + " >/dev/null 2>" + err.string();
   std::thread killer([&] {
     // Kill it once the run has written some frames.
     for (int i = 0; i < 100; ++i) {
@@ -169,7 +177,8 @@ TEST_CASE("killing the GigE camera mid-run ends the run with the error, frames s
   CHECK(WEXITSTATUS(status) == 1);
   const std::string message = slurp(err);
   INFO(message);
-  CHECK((message.find("camera lost") != std::string::npos || message.find("no frame for") != std::string::npos));
+  CHECK((message.find("camera lost") != std::string::npos ||
+         message.find("no frame for") != std::string::npos));
   CHECK(wholeJsonLines(detections) >= 5);
 }
 

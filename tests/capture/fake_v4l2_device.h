@@ -40,10 +40,11 @@ class FakeV4l2Device : public V4l2Device {
  public:
   bool captureDevice = true;
   std::vector<FakeFormat> formats;
-  std::vector<FakeControl> controls = {{V4L2_CID_BRIGHTNESS, "Brightness", 0, 255, 128},
-                                       {V4L2_CID_GAIN, "Gain", 0, 100, 10},
-                                       {V4L2_CID_EXPOSURE_AUTO, "Auto Exposure", 0, 3, 3},
-                                       {V4L2_CID_EXPOSURE_ABSOLUTE, "Exposure Time, Absolute", 1, 5000, 100}};
+  std::vector<FakeControl> controls = {
+      {V4L2_CID_BRIGHTNESS, "Brightness", 0, 255, 128},
+      {V4L2_CID_GAIN, "Gain", 0, 100, 10},
+      {V4L2_CID_EXPOSURE_AUTO, "Auto Exposure", 0, 3, 3},
+      {V4L2_CID_EXPOSURE_ABSOLUTE, "Exposure Time, Absolute", 1, 5000, 100}};
   std::deque<FakeEvent> script;
   // What the code under test did.
   int queued = 0, dequeued = 0, streamOns = 0, streamOffs = 0, closes = 0, unmaps = 0;
@@ -61,7 +62,8 @@ class FakeV4l2Device : public V4l2Device {
   }
   void* mmap(size_t length, int, int64_t offset) override {
     const size_t i = static_cast<size_t>(offset) / kPage;
-    if (i >= buffers_.size() || length > buffers_[i].data.size()) return errno = EINVAL, reinterpret_cast<void*>(-1);
+    if (i >= buffers_.size() || length > buffers_[i].data.size())
+      return errno = EINVAL, reinterpret_cast<void*>(-1);
     return buffers_[i].data.data();
   }
   int munmap(void*, size_t) override { return ++unmaps, 0; }
@@ -96,7 +98,8 @@ inline int FakeV4l2Device::setFormat(v4l2_format* f, bool apply) {
     auto best = ff.sizes.front();
     for (auto s : ff.sizes) {
       if (std::abs(s.first - int(f->fmt.pix.width)) + std::abs(s.second - int(f->fmt.pix.height)) <
-          std::abs(best.first - int(f->fmt.pix.width)) + std::abs(best.second - int(f->fmt.pix.height))) {
+          std::abs(best.first - int(f->fmt.pix.width)) +
+              std::abs(best.second - int(f->fmt.pix.height))) {
         best = s;
       }
     }
@@ -104,7 +107,9 @@ inline int FakeV4l2Device::setFormat(v4l2_format* f, bool apply) {
     p.width = best.first;
     p.height = best.second;
     p.field = V4L2_FIELD_NONE;
-    p.bytesperline = ff.fourcc == V4L2_PIX_FMT_YUYV ? 2 * p.width : ff.fourcc == V4L2_PIX_FMT_GREY ? p.width : 0;
+    p.bytesperline = ff.fourcc == V4L2_PIX_FMT_YUYV   ? 2 * p.width
+                     : ff.fourcc == V4L2_PIX_FMT_GREY ? p.width
+                                                      : 0;
     p.sizeimage = ff.fourcc == V4L2_PIX_FMT_MJPEG ? p.width * p.height : p.bytesperline * p.height;
     if (apply) current = p;
     return 0;
@@ -144,13 +149,15 @@ inline int FakeV4l2Device::ioctl(int, unsigned long request, void* arg) {
       std::strcpy(reinterpret_cast<char*>(c->driver), "fake");
       std::strcpy(reinterpret_cast<char*>(c->card), "Scripted fake camera");
       std::strcpy(reinterpret_cast<char*>(c->bus_info), "platform:fake");
-      c->device_caps = captureDevice ? (V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_STREAMING) : V4L2_CAP_VIDEO_OUTPUT;
+      c->device_caps =
+          captureDevice ? (V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_STREAMING) : V4L2_CAP_VIDEO_OUTPUT;
       c->capabilities = c->device_caps | V4L2_CAP_DEVICE_CAPS;
       return 0;
     }
     case VIDIOC_ENUM_FMT: {
       auto* f = static_cast<v4l2_fmtdesc*>(arg);
-      if (f->type != V4L2_BUF_TYPE_VIDEO_CAPTURE || f->index >= formats.size()) return errno = EINVAL, -1;
+      if (f->type != V4L2_BUF_TYPE_VIDEO_CAPTURE || f->index >= formats.size())
+        return errno = EINVAL, -1;
       f->pixelformat = formats[f->index].fourcc;
       f->flags = formats[f->index].fourcc == V4L2_PIX_FMT_MJPEG ? V4L2_FMT_FLAG_COMPRESSED : 0;
       std::strcpy(reinterpret_cast<char*>(f->description), "fake format");
@@ -228,7 +235,8 @@ inline int FakeV4l2Device::ioctl(int, unsigned long request, void* arg) {
     }
     case VIDIOC_REQBUFS: {
       auto* r = static_cast<v4l2_requestbuffers*>(arg);
-      buffers_.assign(r->count, Buffer{std::vector<uint8_t>(std::max<size_t>(current.sizeimage, 1)), false, 0});
+      buffers_.assign(
+          r->count, Buffer{std::vector<uint8_t>(std::max<size_t>(current.sizeimage, 1)), false, 0});
       return 0;
     }
     case VIDIOC_QUERYBUF: {

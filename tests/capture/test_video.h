@@ -31,7 +31,8 @@ inline bool writeSynthMp4(const std::string& path, int frames, int width, int he
 inline void truncatedCopy(const std::string& from, const std::string& to, double share) {
   std::ifstream in(from, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::ofstream(to, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * share));
+  std::ofstream(to, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size() * share));
 }
 
 }  // namespace dockring::test

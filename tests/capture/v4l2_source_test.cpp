@@ -101,8 +101,10 @@ TEST_CASE("missing and non-capture devices give clear errors", "[v4l2]") {
 TEST_CASE("the real /dev/video0 of a machine without one is a clear error", "[v4l2]") {
   std::string error;
   auto source = V4l2Source::open("/dev/video0", {}, nullptr, &error);
-  if (source) SUCCEED("this machine has a camera");
-  else CHECK((error == "no such device" || error.find("not a") == 0 || error.find("permission") == 0));
+  if (source)
+    SUCCEED("this machine has a camera");
+  else
+    CHECK((error == "no such device" || error.find("not a") == 0 || error.find("permission") == 0));
 }
 
 TEST_CASE("streaming converts YUYV, requeues every buffer and counts sequence gaps", "[v4l2]") {
@@ -200,8 +202,9 @@ TEST_CASE("controls are set by name, and unknown or out-of-range ones refused", 
   o = {};
   o.controls = {{"zoom", "3"}};
   CHECK_FALSE(V4l2Source::open("/dev/video0", o, yuyvCamera(), &error));
-  CHECK(error == "control zoom=3: no such control (the device has: brightness, gain, "
-                 "auto_exposure, exposure_time_absolute)");
+  CHECK(error ==
+        "control zoom=3: no such control (the device has: brightness, gain, "
+        "auto_exposure, exposure_time_absolute)");
   o.controls = {{"gain", "1000"}};
   CHECK_FALSE(V4l2Source::open("/dev/video0", o, yuyvCamera(), &error));
   CHECK(error == "control gain=1000: out of range [0, 100]");

@@ -85,7 +85,8 @@ TEST_CASE("a truncated MP4 ends with an error, never a silent short read", "[vid
 
   // With the index first (faststart), the cut file opens and stops early.
   const std::string fast = (kDir / "fast.mp4").string();
-  const std::string cmd = "ffmpeg -v error -y -i " + synthMp4() + " -c copy -movflags +faststart " + fast;
+  const std::string cmd =
+      "ffmpeg -v error -y -i " + synthMp4() + " -c copy -movflags +faststart " + fast;
   REQUIRE(std::system(cmd.c_str()) == 0);
   const std::string fastCut = (kDir / "fast_cut.mp4").string();
   test::truncatedCopy(fast, fastCut, 0.5);
@@ -97,7 +98,8 @@ TEST_CASE("a truncated MP4 ends with an error, never a silent short read", "[vid
   while ((status = source->read(&f)) == ReadStatus::Frame) ++n;
   CHECK(n < 24);
   REQUIRE(status == ReadStatus::Error);
-  CHECK(source->error() == "the stream ends after " + std::to_string(n) + " of 24 frames (truncated or corrupt)");
+  CHECK(source->error() ==
+        "the stream ends after " + std::to_string(n) + " of 24 frames (truncated or corrupt)");
 }
 
 }  // namespace dockring

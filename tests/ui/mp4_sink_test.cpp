@@ -13,8 +13,10 @@ namespace fs = std::filesystem;
 namespace {
 // ffprobe's count of decoded frames, codec and size, as "h264,162,122,25".
 std::string probe(const std::string& path) {
-  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                          "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " + path;
+  const std::string cmd =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " +
+      path;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   char buffer[256] = {0};
   if (!pipe || !fgets(buffer, sizeof buffer, pipe.get())) return "";

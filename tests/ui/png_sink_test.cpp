@@ -15,7 +15,8 @@ TEST_CASE("numbered PNGs, one per frame, as written", "[png]") {
   std::string error;
   auto sink = PngSink::open(dir.string(), &error);
   REQUIRE(sink);
-  for (int i = 0; i < 3; ++i) REQUIRE(sink->write(cv::Mat(10, 12, CV_8UC3, cv::Scalar(i, 2 * i, 3 * i))));
+  for (int i = 0; i < 3; ++i)
+    REQUIRE(sink->write(cv::Mat(10, 12, CV_8UC3, cv::Scalar(i, 2 * i, 3 * i))));
   REQUIRE(fs::exists(dir / "000002.png"));
   CHECK_FALSE(fs::exists(dir / "000003.png"));
   const cv::Mat back = cv::imread((dir / "000002.png").string());

@@ -51,8 +51,8 @@ class TestDisplay {
     const int number = 90 + getpid() % 100;
     name_ = ":" + std::to_string(number);
     xvfb_ = std::make_unique<test::ChildProcess>(
-        std::vector<std::string>{"Xvfb", name_, "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, "/dev/null",
-        "/dev/null");
+        std::vector<std::string>{"Xvfb", name_, "-screen", "0", "1280x800x24", "-nolisten", "tcp"},
+        "/dev/null", "/dev/null");
     const std::string socket = "/tmp/.X11-unix/X" + std::to_string(number);
     for (int i = 0; i < 100 && !fs::exists(socket); ++i) std::this_thread::sleep_for(50ms);
     std::this_thread::sleep_for(200ms);
@@ -72,12 +72,14 @@ struct Screenshot {
 
 Screenshot screenshot(const std::string& display) {
   Screenshot s;
-  const std::string geometry =
-      capture("DISPLAY=" + display + " xdotool search --name '^dockring' getwindowgeometry 2>/dev/null");
+  const std::string geometry = capture(
+      "DISPLAY=" + display + " xdotool search --name '^dockring' getwindowgeometry 2>/dev/null");
   std::smatch m;
   const std::regex position("Position: (-?[0-9]+),(-?[0-9]+)"), size("Geometry: ([0-9]+)x([0-9]+)");
-  if (std::regex_search(geometry, m, position)) s.window.x = std::stoi(m[1]), s.window.y = std::stoi(m[2]);
-  if (std::regex_search(geometry, m, size)) s.window.width = std::stoi(m[1]), s.window.height = std::stoi(m[2]);
+  if (std::regex_search(geometry, m, position))
+    s.window.x = std::stoi(m[1]), s.window.y = std::stoi(m[2]);
+  if (std::regex_search(geometry, m, size))
+    s.window.width = std::stoi(m[1]), s.window.height = std::stoi(m[2]);
   const std::string path = (kDir / "shot.png").string();
   std::system(("import -display " + display + " -window root " + path + " 2>/dev/null").c_str());
   s.image = cv::imread(path);
@@ -91,21 +93,25 @@ bool isGreen(const cv::Vec3b& p) {
 // Shares of points sampled on `e` (frame coordinates, letterboxed into the window) with green
 // within 2 px, and of green pixels of the screen that lie away from the ellipse's box.
 std::pair<double, int> greenAlong(const Screenshot& s, const Ellipse& e, cv::Size frame) {
-  const double scale = std::min(double(s.window.width) / frame.width, double(s.window.height) / frame.height);
+  const double scale =
+      std::min(double(s.window.width) / frame.width, double(s.window.height) / frame.height);
   const cv::Point2d origin(s.window.x + (s.window.width - frame.width * scale) / 2,
                            s.window.y + (s.window.height - frame.height * scale) / 2);
   int hits = 0;
   const int samples = 90;
   for (int k = 0; k < samples; ++k) {
     const double t = 2 * M_PI * k / samples;
-    const double x = e.x + e.a * std::cos(t) * std::cos(e.angleRad) - e.b * std::sin(t) * std::sin(e.angleRad);
-    const double y = e.y + e.a * std::cos(t) * std::sin(e.angleRad) + e.b * std::sin(t) * std::cos(e.angleRad);
+    const double x =
+        e.x + e.a * std::cos(t) * std::cos(e.angleRad) - e.b * std::sin(t) * std::sin(e.angleRad);
+    const double y =
+        e.y + e.a * std::cos(t) * std::sin(e.angleRad) + e.b * std::sin(t) * std::cos(e.angleRad);
     const cv::Point c(cvRound(origin.x + x * scale), cvRound(origin.y + y * scale));
     bool found = false;
     for (int dy = -2; dy <= 2 && !found; ++dy) {
       for (int dx = -2; dx <= 2 && !found; ++dx) {
         const cv::Point p = c + cv::Point(dx, dy);
-        found = p.inside(cv::Rect(0, 0, s.image.cols, s.image.rows)) && isGreen(s.image.at<cv::Vec3b>(p));
+        found = p.inside(cv::Rect(0, 0, s.image.cols, s.image.rows)) &&
+                isGreen(s.image.at<cv::Vec3b>(p));
       }
     }
     hits += found;
@@ -115,14 +121,17 @@ std::pair<double, int> greenAlong(const Screenshot& s, const Ellipse& e, cv::Siz
   int elsewhere = 0;
   for (int y = 0; y < s.image.rows; ++y) {
     for (int x = 0; x < s.image.cols; ++x) {
-      if (std::hypot(x - centre.x, y - centre.y) > r && isGreen(s.image.at<cv::Vec3b>(y, x))) ++elsewhere;
+      if (std::hypot(x - centre.x, y - centre.y) > r && isGreen(s.image.at<cv::Vec3b>(y, x)))
+        ++elsewhere;
     }
   }
   return {double(hits) / samples, elsewhere};
 }
 
 void key(const std::string& display, const std::string& name) {
-  std::system(("DISPLAY=" + display + " xdotool search --name '^dockring' key " + name + " 2>/dev/null").c_str());
+  std::system(
+      ("DISPLAY=" + display + " xdotool search --name '^dockring' key " + name + " 2>/dev/null")
+          .c_str());
   std::this_thread::sleep_for(400ms);
 }
 
@@ -138,12 +147,14 @@ TEST_CASE("the window shows the frame with its ellipse, and the keys act", "[win
   o.height = 480;
   const SynthFrame f = SynthSequence(o).frame(200);
   REQUIRE(f.truth);
-  for (int i = 0; i < 400; ++i) cv::imwrite((kDir / "frames" / cv::format("%04d.png", i)).string(), f.image);
+  for (int i = 0; i < 400; ++i)
+    cv::imwrite((kDir / "frames" / cv::format("%04d.png", i)).string(), f.image);
   const fs::path detections = kDir / "window.jsonl";
   test::ChildProcess run({DOCKRING_BINARY, "run", "--quiet", "--no-hud", "--source",
-                          "images:" + (kDir / "frames").string(), "--realtime", "--fps", "15", "--sink", "window",
-                          "--detections", detections.string()},
-                         (kDir / "run.out").string(), (kDir / "run.err").string(), {"DISPLAY=" + display.name()});
+                          "images:" + (kDir / "frames").string(), "--realtime", "--fps", "15",
+                          "--sink", "window", "--detections", detections.string()},
+                         (kDir / "run.out").string(), (kDir / "run.err").string(),
+                         {"DISPLAY=" + display.name()});
   REQUIRE(run.started());
   for (int i = 0; i < 100 && lineCount(detections) < 5; ++i) std::this_thread::sleep_for(100ms);
   REQUIRE(lineCount(detections) >= 5);
