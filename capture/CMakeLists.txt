@@ -13,7 +13,8 @@ target_link_libraries(dockring_capture PUBLIC dockring_synth opencv_videoio open
   opencv_imgproc Threads::Threads)
 
 if(LIBV4L_FOUND)
-  target_sources(dockring_capture PRIVATE v4l2_controls.cpp v4l2_device.cpp v4l2_source.cpp)
+  target_sources(dockring_capture PRIVATE v4l2_controls.cpp v4l2_device.cpp v4l2_modes.cpp
+    v4l2_source.cpp)
   target_link_libraries(dockring_capture PUBLIC PkgConfig::LIBV4L)
   target_compile_definitions(dockring_capture PUBLIC DOCKRING_HAVE_V4L2)
   message(STATUS "dockring: V4L2 capture through libv4l2")
