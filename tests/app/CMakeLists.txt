@@ -19,3 +19,15 @@ set_tests_properties(cli_no_such_image PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_demo COMMAND dockring demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo.png)
 add_test(NAME cli_help COMMAND dockring --help)
 add_test(NAME cli_bench_smoke COMMAND dockring bench --synth 2 --size 160x120 --reps 1)
+add_test(NAME cli_devices_json COMMAND dockring devices --json --fake)
+set_tests_properties(cli_devices_json PROPERTIES PASS_REGULAR_EXPRESSION "\"id\": \"Fake_1\"")
+add_test(NAME cli_run_missing_v4l2 COMMAND dockring run --source v4l2:/dev/video0)
+set_tests_properties(cli_run_missing_v4l2 PROPERTIES
+  PASS_REGULAR_EXPRESSION "v4l2:/dev/video0: no such device")
+add_test(NAME cli_default_headless COMMAND dockring --headless)
+set_tests_properties(cli_default_headless PROPERTIES
+  ENVIRONMENT "DOCKRING_RECORDINGS=${CMAKE_CURRENT_BINARY_DIR}/recordings"
+  PASS_REGULAR_EXPRESSION "180 frames, ring found in")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/recordings)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/recordings/approach.mp4
+  ${CMAKE_CURRENT_BINARY_DIR}/recordings/approach.mp4 COPY_ON_ERROR SYMBOLIC)

@@ -8,6 +8,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "app/detection_json.h"
+#include "app/synth_command.h"
 #include "tests/capture/test_video.h"
 
 namespace dockring {
@@ -29,9 +30,16 @@ std::vector<nlohmann::json> readLines(const fs::path& p) {
 const std::string& approachMp4() {
   static const std::string path = [] {
     fs::create_directories(kDir);
-    const std::string p = (kDir / "approach.mp4").string();
-    REQUIRE(test::writeSynthMp4(p, 30, 480, 360));
-    return p;
+    // Made the way users make it: `dockring synth --mp4`.
+    SynthArgs synth;
+    synth.outDir = (kDir / "approach").string();
+    synth.mp4 = (kDir / "approach.mp4").string();
+    synth.approach.frames = 30;
+    synth.approach.width = 480;
+    synth.approach.height = 360;
+    std::ostringstream out, err;
+    REQUIRE(runSynth(synth, out, err) == 0);
+    return synth.mp4;
   }();
   return path;
 }

@@ -183,3 +183,39 @@ TEST_CASE("killing the GigE camera mid-run ends the run with the error, frames s
 }
 
 }  // namespace dockring
+
+namespace dockring {
+
+TEST_CASE("Aravis pixel formats become gray or BGR", "[aravis]") {
+  std::string error;
+  std::vector<uint16_t> mono16 = {0, 256, 65535, 1024};
+  cv::Mat m = aravisPixelsToMat(mono16.data(), 8, 2, 2, ARV_PIXEL_FORMAT_MONO_16, &error);
+  REQUIRE(m.type() == CV_8UC1);
+  CHECK(m.at<uint8_t>(0, 1) == 1);
+  CHECK(m.at<uint8_t>(1, 0) == 255);
+  std::vector<uint16_t> mono12 = {4095, 16};
+  m = aravisPixelsToMat(mono12.data(), 4, 2, 1, ARV_PIXEL_FORMAT_MONO_12, &error);
+  CHECK(m.at<uint8_t>(0, 0) == 255);
+  CHECK(m.at<uint8_t>(0, 1) == 1);
+  std::vector<uint8_t> rgb = {255, 0, 0, 0, 0, 255};
+  m = aravisPixelsToMat(rgb.data(), 6, 2, 1, ARV_PIXEL_FORMAT_RGB_8_PACKED, &error);
+  REQUIRE(m.type() == CV_8UC3);
+  CHECK(m.at<cv::Vec3b>(0, 0) == cv::Vec3b(0, 0, 255));  // red, as BGR
+  // A red-only RGGB mosaic demosaics to red.
+  std::vector<uint8_t> bayer(16 * 16, 0);
+  for (int y = 0; y < 16; y += 2) {
+    for (int x = 0; x < 16; x += 2) bayer[y * 16 + x] = 200;
+  }
+  m = aravisPixelsToMat(bayer.data(), bayer.size(), 16, 16, ARV_PIXEL_FORMAT_BAYER_RG_8, &error);
+  REQUIRE(m.type() == CV_8UC3);
+  const cv::Vec3b centre = m.at<cv::Vec3b>(8, 8);
+  CHECK(centre[2] > 150);
+  CHECK(centre[0] < 50);
+  CHECK(centre[1] < 50);
+  CHECK(aravisPixelsToMat(rgb.data(), 2, 2, 1, ARV_PIXEL_FORMAT_RGB_8_PACKED, &error).empty());
+  CHECK(error == "buffer of 2 bytes is short for 2x1");
+  CHECK(aravisPixelsToMat(rgb.data(), 6, 1, 1, 0x02100028u, &error).empty());
+  CHECK(error.find("is not supported") != std::string::npos);
+}
+
+}  // namespace dockring

@@ -47,7 +47,12 @@ class FakeV4l2Device : public V4l2Device {
       {V4L2_CID_EXPOSURE_ABSOLUTE, "Exposure Time, Absolute", 1, 5000, 100}};
   std::deque<FakeEvent> script;
   // What the code under test did.
-  int queued = 0, dequeued = 0, streamOns = 0, streamOffs = 0, closes = 0, unmaps = 0;
+  int queued = 0, dequeued = 0, streamOns = 0, streamOffs = 0;
+  // Counted outside the device, which its owner deletes on close.
+  struct Teardown {
+    int closes = 0, unmaps = 0;
+  };
+  Teardown* teardown = nullptr;
   v4l2_pix_format current{};
   v4l2_fract timePerFrame{1, 30};
 
@@ -57,7 +62,7 @@ class FakeV4l2Device : public V4l2Device {
     return ::open("/dev/null", O_RDWR);
   }
   int close(int fd) override {
-    ++closes;
+    if (teardown) ++teardown->closes;
     return ::close(fd);
   }
   void* mmap(size_t length, int, int64_t offset) override {
@@ -66,7 +71,10 @@ class FakeV4l2Device : public V4l2Device {
       return errno = EINVAL, reinterpret_cast<void*>(-1);
     return buffers_[i].data.data();
   }
-  int munmap(void*, size_t) override { return ++unmaps, 0; }
+  int munmap(void*, size_t) override {
+    if (teardown) ++teardown->unmaps;
+    return 0;
+  }
   int poll(int, int) override {
     if (!script.empty() && script.front().kind == FakeEvent::Again) {
       script.pop_front();

@@ -168,6 +168,8 @@ TEST_CASE("MJPEG frames are decoded by libv4lconvert", "[v4l2]") {
 TEST_CASE("a device that vanishes mid-stream ends with a clear error", "[v4l2]") {
   auto device = yuyvCamera();
   FakeV4l2Device* fake = device.get();
+  FakeV4l2Device::Teardown teardown;
+  fake->teardown = &teardown;
   const cv::Mat picture = testPicture(640, 480);
   fake->script.push_back({FakeEvent::Frame, 0, yuyvOf(picture)});
   fake->script.push_back({FakeEvent::Gone, 0, {}});
@@ -180,8 +182,8 @@ TEST_CASE("a device that vanishes mid-stream ends with a clear error", "[v4l2]")
   REQUIRE(source->read(&f) == ReadStatus::Error);
   CHECK(source->error().find("device lost") == 0);
   source.reset();
-  CHECK(fake->unmaps == 4);
-  CHECK(fake->closes == 1);
+  CHECK(teardown.unmaps == 4);
+  CHECK(teardown.closes == 1);
 }
 
 TEST_CASE("controls are set by name, and unknown or out-of-range ones refused", "[v4l2]") {
