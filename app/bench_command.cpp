@@ -7,6 +7,7 @@
 
 #include "app/detect_command.h"
 #include "app/synth_command.h"
+#include "bench/bench_targets.h"
 #include "bench/stage_bench.h"
 #include "synth/synth_sequence.h"
 
@@ -73,7 +74,7 @@ int runBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   if (args.track) addTrackingTimes(frames, o, &times);
   const auto summary = summarizeBySize(times);
   cv::setNumThreads(threads);
-  const std::string md = benchMarkdown(summary, o);
+  const std::string md = benchMarkdown(summary, o) + targetsMarkdown(checkTargets(summary, o.mode));
   out << md;
   if (!edCirclesAvailable()) out << "(EDCircles not compiled in: OpenCV contrib not found)\n";
   if (!args.markdown.empty() && !writeText(args.markdown, md, err)) return 2;
