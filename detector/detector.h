@@ -50,7 +50,8 @@ class EllipseDetector {
  public:
   explicit EllipseDetector(const DetectorOptions& options = {});
 
-  // Detects in an 8-bit gray, BGR or BGRA image; images smaller than 8x8 give no ellipse.
+  // Detects in a gray, BGR or BGRA image of any depth (see detectEdges); images smaller than
+  // 8x8 give no ellipse; other channel counts throw cv::Exception.
   Detection detect(const cv::Mat& image, DetectMode mode);
 
   // The intermediate results of the last detect(), for drawing and tests.

@@ -1,5 +1,7 @@
 #include "detector/edges.h"
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 namespace dockring {
@@ -14,18 +16,39 @@ std::string EdgeOptions::Check() const {
   return "";
 }
 
-void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out) {
-  CV_Assert(image.depth() == CV_8U);
+namespace {
+
+// 8-bit gray of any depth: 16-bit scaled by 1/256 (the high byte), signed and floating-point
+// images stretched from their minimum to their maximum (their range is not known).
+void toGray8(const cv::Mat& image, cv::Mat* gray, cv::Mat* scratch) {
   const int channels = image.channels();
-  if (channels == 1) {
-    image.copyTo(out->gray);
-  } else if (channels == 3) {
-    cv::cvtColor(image, out->gray, cv::COLOR_BGR2GRAY);
-  } else if (channels == 4) {
-    cv::cvtColor(image, out->gray, cv::COLOR_BGRA2GRAY);
-  } else {
+  if (channels != 1 && channels != 3 && channels != 4) {
     CV_Error(cv::Error::BadNumChannels, "detectEdges: 1, 3 or 4 channels expected");
   }
+  const cv::Mat* src = &image;
+  if (image.depth() != CV_8U) {
+    if (image.depth() == CV_16U) {
+      image.convertTo(*scratch, CV_8U, 1.0 / 256);
+    } else {
+      cv::Mat flat = image.reshape(1);
+      double lo = 0, hi = 0;
+      cv::minMaxLoc(flat, &lo, &hi);  // NaNs are skipped
+      const double scale = hi > lo && std::isfinite(hi - lo) ? 255.0 / (hi - lo) : 0.0;
+      image.convertTo(*scratch, CV_8U, scale, -lo * scale);
+    }
+    src = scratch;
+  }
+  if (channels == 1) {
+    src->copyTo(*gray);
+  } else {
+    cv::cvtColor(*src, *gray, channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+  }
+}
+
+}  // namespace
+
+void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out) {
+  toGray8(image, &out->gray, &out->converted);
   if (options.blurKernel > 0) {
     cv::GaussianBlur(out->gray, out->gray, cv::Size(options.blurKernel, options.blurKernel),
                      options.blurSigma, options.blurSigma, cv::BORDER_REPLICATE);

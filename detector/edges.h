@@ -24,14 +24,16 @@ struct EdgeOptions {
 
 // The edge map and the derivatives it was made from; buffers are reused between frames.
 struct EdgeMap {
-  cv::Mat gray;   // CV_8UC1 smoothed input
-  cv::Mat dx;     // CV_16SC1 Sobel d/dx
-  cv::Mat dy;     // CV_16SC1 Sobel d/dy
-  cv::Mat edges;  // CV_8UC1, 255 on edge pixels
+  cv::Mat gray;       // CV_8UC1 smoothed input
+  cv::Mat dx;         // CV_16SC1 Sobel d/dx
+  cv::Mat dy;         // CV_16SC1 Sobel d/dy
+  cv::Mat edges;      // CV_8UC1, 255 on edge pixels
+  cv::Mat converted;  // scratch: the input at 8 bits when it came deeper
 };
 
-// Converts `image` (8-bit gray, BGR or BGRA) to gray, smooths it, computes Sobel derivatives and
-// Canny edges from exactly those derivatives, all into `out`.
+// Converts `image` (gray, BGR or BGRA of any depth: 16-bit by its high byte, signed and float
+// stretched from their minimum to maximum) to 8-bit gray, smooths it, computes Sobel derivatives
+// and Canny edges from exactly those derivatives, all into `out`.
 void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out);
 
 }  // namespace dockring
