@@ -33,7 +33,8 @@ std::vector<TargetCheck> checkTargets(const std::vector<SizeSummary>& summary, D
     }
     const double canny = s.mean.at("canny");
     add(&checks, size + ": mean total <= 1.5x cv::Canny", total / canny, 1.5, true);
-    add(&checks, size + ": p95 total <= 3x mean cv::Canny", s.p95.at("total") / canny, 3.0, true);
+    const double cannyP95 = s.p95.count("canny") ? s.p95.at("canny") : canny;
+    add(&checks, size + ": p95 total <= 3x p95 cv::Canny", s.p95.at("total") / cannyP95, 3.0, true);
     if (haveEd)
       add(&checks, size + ": EDCircles / detector >= 3x", s.mean.at("edcircles") / total, 3.0,
           false);

@@ -17,7 +17,7 @@ struct TargetCheck {
   bool met = false;
 };
 
-// Ring mode: per size, mean total <= 1.5x mean Canny, p95 total <= 3x mean Canny, EDCircles
+// Ring mode: per size, mean total <= 1.5x mean Canny, p95 total <= 3x p95 Canny, EDCircles
 // mean >= 3x detector mean; with tracking times, full / tracked >= 3x. All mode: EDCircles mean
 // >= 1.5x detector mean. Quantities missing from the run (EDCircles not built) are skipped.
 std::vector<TargetCheck> checkTargets(const std::vector<SizeSummary>& summary, DetectMode mode);

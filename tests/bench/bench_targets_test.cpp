@@ -9,12 +9,12 @@ TEST_CASE("targets are judged on the ratios of the same run", "[bench_targets]")
   s.size = {480, 360};
   s.frames = 10;
   s.mean = {{"total", 1.2}, {"canny", 1.0}, {"edcircles", 4.0}, {"tracked", 0.5}};
-  s.p95 = {{"total", 3.5}, {"canny", 1.5}};
+  s.p95 = {{"total", 5.0}, {"canny", 1.5}};
   const auto checks = checkTargets({s}, DetectMode::Ring);
   REQUIRE(checks.size() == 4);
   CHECK(checks[0].met);  // 1.2 <= 1.5
   CHECK(checks[0].measured == Approx(1.2));
-  CHECK_FALSE(checks[1].met);  // p95 3.5 > 3 x 1.0
+  CHECK_FALSE(checks[1].met);  // p95 5.0 > 3 x p95 1.5
   CHECK(checks[2].met);        // 4.0 / 1.2 >= 3
   CHECK_FALSE(checks[3].met);  // 1.2 / 0.5 = 2.4 < 3
   const std::string md = targetsMarkdown(checks);
