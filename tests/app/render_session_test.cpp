@@ -10,6 +10,7 @@
 
 #include "app/run_command.h"
 #include "tests/child_process.h"
+#include "tests/json_lines.h"
 
 namespace dockring {
 
@@ -53,14 +54,6 @@ int greenPixels(const cv::Mat& image) {
   return n;
 }
 
-std::vector<nlohmann::json> readLines(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<nlohmann::json> lines;
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(nlohmann::json::parse(line));
-  return lines;
-}
-
 std::string probeFrames(const fs::path& mp4) {
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(
       popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
@@ -92,7 +85,7 @@ TEST_CASE("each PNG holds the overlay of its detections line", "[render]") {
   args.quiet = true;
   std::ostringstream out, err;
   REQUIRE(runRun(args, nullptr, out, err) == 0);
-  const auto lines = readLines(args.detections);
+  const auto lines = test::readJsonLines(args.detections);
   REQUIRE(lines.size() == 24);
   int withRing = 0;
   for (const auto& line : lines) {
@@ -119,11 +112,11 @@ TEST_CASE("SIGINT mid-recording leaves a playable MP4 with every frame written",
        "mp4:" + mp4.string(), "--detections", detections.string()},
       "/dev/null", (kDir / "interrupted.err").string());
   REQUIRE(run.started());
-  for (int i = 0; i < 200 && readLines(detections).size() < 20; ++i)
+  for (int i = 0; i < 200 && test::readJsonLines(detections).size() < 20; ++i)
     std::this_thread::sleep_for(50ms);
   run.signal(SIGINT);
   CHECK(run.wait(10s) == 0);
-  const size_t frames = readLines(detections).size();
+  const size_t frames = test::readJsonLines(detections).size();
   CHECK(frames >= 20);
   CHECK(probeFrames(mp4) == "h264," + std::to_string(frames));
 }

@@ -10,6 +10,7 @@
 #include "app/detection_json.h"
 #include "app/synth_command.h"
 #include "tests/capture/test_video.h"
+#include "tests/json_lines.h"
 
 namespace dockring {
 
@@ -18,14 +19,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path kDir = fs::temp_directory_path() / "dockring_run_test";
-
-std::vector<nlohmann::json> readLines(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<nlohmann::json> lines;
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(nlohmann::json::parse(line));
-  return lines;
-}
 
 const std::string& approachMp4() {
   static const std::string path = [] {
@@ -54,7 +47,7 @@ TEST_CASE("run over an MP4 processes every frame, as detect does on the same fra
   args.quiet = true;
   std::ostringstream out, err;
   REQUIRE(runRun(args, nullptr, out, err) == 0);
-  const auto lines = readLines(args.detections);
+  const auto lines = test::readJsonLines(args.detections);
   REQUIRE(lines.size() == 30);
 
   cv::VideoCapture video(approachMp4(), cv::CAP_FFMPEG);
@@ -93,7 +86,7 @@ TEST_CASE("a truncated video ends with the error, the frames before it written",
   args.quiet = true;
   std::ostringstream out, err;
   CHECK(runRun(args, nullptr, out, err) == 1);
-  const auto lines = readLines(args.detections);
+  const auto lines = test::readJsonLines(args.detections);
   CHECK(lines.size() > 3);
   CHECK(err.str().find("dockring run: file:" + cut + ": the stream ends after " +
                        std::to_string(lines.size()) + " of 30 frames (truncated or corrupt)") !=
@@ -135,7 +128,7 @@ TEST_CASE("the simulator runs live, bounded by --frames", "[run]") {
   args.detections = (kDir / "synth.jsonl").string();
   std::ostringstream out, err;
   REQUIRE(runRun(args, nullptr, out, err) == 0);
-  const auto lines = readLines(args.detections);
+  const auto lines = test::readJsonLines(args.detections);
   REQUIRE(lines.size() == 12);
   CHECK(lines[0]["clock"] == "simulated");
   CHECK(lines[0]["width"] == 160);
