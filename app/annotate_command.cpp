@@ -83,13 +83,9 @@ int runAnnotate(const AnnotateArgs& args, const std::atomic<bool>* stop, std::os
     run.quiet = true;
     rows.emplace_back();
     rows.back().name = fs::path(video).filename().string();
-    // The frame count for the progress bar; a file that cannot open fails in the run below.
-    int64_t total = -1;
-    std::string probeError;
-    if (auto probe = openSource(run.source, {}, &probeError)) total = probe->frameCount();
     const auto start = std::chrono::steady_clock::now();
     auto lastPrint = start - std::chrono::seconds(10);
-    run.onProgress = [&](int64_t done) {
+    run.onProgress = [&](int64_t done, int64_t total) {
       const auto now = std::chrono::steady_clock::now();
       const bool last = done == total;
       if (!last && now - lastPrint < std::chrono::milliseconds(terminal ? 200 : 2000)) return;

@@ -167,7 +167,7 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
         }
         totalMs += r.detection.ms.total;
         o.worstMs = std::max(o.worstMs, r.detection.ms.total);
-        if (args.onProgress) args.onProgress(r.index + 1);
+        if (args.onProgress) args.onProgress(r.index + 1, source->frameCount());
         if (!session->present(r)) {
           sinkFailed = !session->error().empty();
           return false;

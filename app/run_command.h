@@ -33,8 +33,9 @@ struct RunArgs {
   bool noHud = false;                 // no text lines
   std::string snapshotDir = ".";      // window key 's' writes here
   std::string recordDir = ".";        // window key 'r' records here
-  // Called after each processed frame with the count so far (annotate's progress bar).
-  std::function<void(int64_t)> onProgress;
+  // Called after each processed frame with the count so far and the source's frame count
+  // (-1 when unknown), for annotate's progress bar.
+  std::function<void(int64_t done, int64_t total)> onProgress;
 };
 
 // What a run did, for callers that summarize several (annotate).

@@ -84,7 +84,7 @@ std::unique_ptr<FrameSource> openSource(const std::string& uri, const SourceOpti
     return nullptr;
 #endif
   }
-  if (!scheme.empty() && scheme.size() > 1) {
+  if (scheme.size() > 1) {  // one letter is a Windows-style drive, kept as a path
     *error = "unknown source type '" + scheme + "' (v4l2:, aravis:, file:, images:, synth:)";
     return nullptr;
   }

@@ -18,6 +18,11 @@ namespace dockring {
 
 namespace {
 
+// What the node itself can do (a multi-node driver sets device_caps).
+uint32_t deviceCaps(const v4l2_capability& cap) {
+  return (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
+}
+
 std::string errnoText(int e) {
   return std::string(std::strerror(e));
 }
@@ -66,8 +71,7 @@ std::unique_ptr<V4l2Source> V4l2Source::open(const std::string& path, const Sour
     *error = "not a V4L2 device (VIDIOC_QUERYCAP: " + errnoText(errno) + ")";
     return nullptr;
   }
-  const uint32_t caps =
-      (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
+  const uint32_t caps = deviceCaps(cap);
   if (!(caps & V4L2_CAP_VIDEO_CAPTURE)) {
     *error =
         std::string("not a video capture device (") + reinterpret_cast<const char*>(cap.card) + ")";
@@ -323,8 +327,7 @@ std::vector<V4l2DeviceInfo> listV4l2Devices(V4l2Device& device, const std::strin
       info.card = reinterpret_cast<const char*>(cap.card);
       info.driver = reinterpret_cast<const char*>(cap.driver);
       info.bus = reinterpret_cast<const char*>(cap.bus_info);
-      const uint32_t caps =
-          (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
+      const uint32_t caps = deviceCaps(cap);
       info.capture = (caps & V4L2_CAP_VIDEO_CAPTURE) && (caps & V4L2_CAP_STREAMING);
       if (info.capture) info.modes = enumerateModes(device, fd);
     }

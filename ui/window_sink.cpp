@@ -71,10 +71,11 @@ void WindowSink::draw() {
   glViewport(0, 0, fbWidth, fbHeight);
   glClearColor(0.f, 0.f, 0.f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT);
-  if (!shown_.empty() && fbWidth > 0 && fbHeight > 0) {
+  if (shownSize_.area() > 0 && fbWidth > 0 && fbHeight > 0) {
     // Letterbox: the largest rectangle of the frame's aspect that fits.
-    const double scale = std::min(double(fbWidth) / shown_.cols, double(fbHeight) / shown_.rows);
-    const double w = shown_.cols * scale / fbWidth, h = shown_.rows * scale / fbHeight;
+    const double scale =
+        std::min(double(fbWidth) / shownSize_.width, double(fbHeight) / shownSize_.height);
+    const double w = shownSize_.width * scale / fbWidth, h = shownSize_.height * scale / fbHeight;
     glEnable(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, texture_);
     glBegin(GL_QUADS);
@@ -104,11 +105,13 @@ bool WindowSink::write(const cv::Mat& frame) {
 
 void WindowSink::show(const cv::Mat& frame) {
   if (window_ == nullptr) return;
-  shown_ = frame.clone();  // the caller reuses its buffer
+  // The texture keeps the pixels for redraws; only the size is needed here.
+  const cv::Mat pixels = frame.isContinuous() ? frame : frame.clone();
+  shownSize_ = pixels.size();
   glBindTexture(GL_TEXTURE_2D, texture_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, shown_.cols, shown_.rows, 0, GL_BGR, GL_UNSIGNED_BYTE,
-               shown_.data);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, pixels.cols, pixels.rows, 0, GL_BGR, GL_UNSIGNED_BYTE,
+               pixels.data);
   draw();
 }
 

@@ -31,7 +31,6 @@ class WindowSink : public FrameSink {
   void show(const cv::Mat& frame);
 
   DisplayControls& controls() { return controls_; }
-  const cv::Mat& shown() const { return shown_; }
 
  private:
   WindowSink() = default;
@@ -40,7 +39,7 @@ class WindowSink : public FrameSink {
 
   GLFWwindow* window_ = nullptr;
   unsigned texture_ = 0;
-  cv::Mat shown_;
+  cv::Size shownSize_;  // of the frame in the texture
   DisplayControls controls_;
   std::chrono::duration<double> period_{0};
   std::chrono::steady_clock::time_point lastShown_;
