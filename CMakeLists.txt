@@ -10,12 +10,21 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(DOCKRING_BUILD_TESTS "Build the test suite" ON)
+option(DOCKRING_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 set(DOCKRING_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 
 add_compile_options(-Wall -Wextra)
 if(DOCKRING_SANITIZE)
   add_compile_options(-fsanitize=${DOCKRING_SANITIZE} -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=${DOCKRING_SANITIZE})
+endif()
+
+if(DOCKRING_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DOCKRING_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio
@@ -37,6 +46,9 @@ add_subdirectory(bench)
 add_subdirectory(ui)
 add_subdirectory(app)
 
+if(DOCKRING_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(DOCKRING_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 2 REQUIRED)

@@ -2,6 +2,7 @@
 # dockring set-up: installs what a fresh Debian 12 machine lacks, builds, then
 #   ./setup.sh demo   runs the default: the bundled approach clip, detected, to a window or an MP4
 #   ./setup.sh test   runs the whole test suite (ctest)
+#   ./setup.sh fuzz [SECONDS]   adds clang, runs each libFuzzer target SECONDS (tests/fuzz/run.sh)
 # Run as root, or as a user who may use sudo, for the package step.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -14,6 +15,7 @@ PACKAGES=(build-essential cmake pkg-config
 
 install_packages() {
   local missing=()
+  [ "${1:-}" = fuzz ] && PACKAGES+=(clang libclang-rt-14-dev)
   for p in "${PACKAGES[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
@@ -41,8 +43,12 @@ case "${1:-}" in
     build
     (cd build && ctest --output-on-failure -j"$(nproc)")
     ;;
+  fuzz)
+    install_packages fuzz
+    tests/fuzz/run.sh "${2:-60}"
+    ;;
   *)
-    echo "usage: $0 demo|test" >&2
+    echo "usage: $0 demo|test|fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac

@@ -85,12 +85,16 @@ std::string applyConfig(const nlohmann::json& config, DetectorOptions* options) 
   if (!config.is_object()) return "the config must be a JSON object of sections";
   DetectorOptions result = *options;
   const std::vector<Field> fields = fieldsOf(result);
-  for (const auto& [section, keys] : config.items()) {
+  for (const auto& sectionItem : config.items()) {
+    const std::string& section = sectionItem.key();
+    const nlohmann::json& keys = sectionItem.value();
     const bool known = std::any_of(fields.begin(), fields.end(),
                                    [&](const Field& f) { return section == f.section; });
     if (!known) return "unknown section '" + section + "'";
     if (!keys.is_object()) return "section '" + section + "' must be an object";
-    for (const auto& [key, value] : keys.items()) {
+    for (const auto& keyItem : keys.items()) {
+      const std::string& key = keyItem.key();
+      const nlohmann::json& value = keyItem.value();
       const std::string name = section + "." + key;
       auto it = std::find_if(fields.begin(), fields.end(),
                              [&](const Field& f) { return section == f.section && key == f.key; });

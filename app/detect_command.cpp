@@ -35,9 +35,9 @@ cv::Mat readImage(const std::string& path, std::string* error) {
     *error = "cannot decode the image (unknown format, truncated or too large)";
     return {};
   }
-  if (static_cast<long long>(image.rows) * image.cols > kMaxImagePixels) {
+  if (static_cast<long long>(image.rows) * image.cols > kMaxDetectPixels) {
     *error = "image too large (" + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
-             ", the limit is " + std::to_string(kMaxImagePixels) + " pixels)";
+             ", the limit is " + std::to_string(kMaxDetectPixels) + " pixels)";
     return {};
   }
   return image;

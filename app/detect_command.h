@@ -18,11 +18,8 @@ struct DetectArgs {
   std::vector<std::string> images;
 };
 
-// Images larger than this many pixels are refused (about 100 megapixels). The check follows the
-// decoding, whose memory OpenCV's own pixel limit bounds.
-constexpr long long kMaxImagePixels = 100LL * 1000 * 1000;
-
 // Reads an image for detection; on failure returns an empty Mat and sets `error` to the reason.
+// Images above kMaxDetectPixels are refused after decoding (OpenCV bounds the decoder's memory).
 cv::Mat readImage(const std::string& path, std::string* error);
 
 // Writes `image` to `path` (format from the extension); false when it cannot be written.

@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <map>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
 
 #include "eval/dataset.h"
+#include "eval/detections_file.h"
 #include "eval/matching.h"
 #include "eval/sequence_metrics.h"
 
@@ -18,46 +17,6 @@ namespace dockring {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Detections by image file name (the last path component), each list best first.
-struct DetectionsFile {
-  std::map<std::string, std::vector<Ellipse>> byImage;
-  std::vector<double> totalMs;  // ms.total of each line that has one
-};
-
-bool readDetections(const std::string& path, DetectionsFile* file, std::string* error) {
-  auto* out = &file->byImage;
-  std::ifstream in(path);
-  if (!in) {
-    *error = path + ": cannot open the detections file";
-    return false;
-  }
-  std::string line;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    try {
-      const auto j = nlohmann::json::parse(line);
-      const std::string name = fs::path(j.at("image").get<std::string>()).filename().string();
-      auto& list = (*out)[name];
-      if (j.contains("ms") && j["ms"].contains("total")) {
-        file->totalMs.push_back(j["ms"]["total"].get<double>());
-      }
-      if (j.contains("ellipses")) {
-        for (const auto& e : j.at("ellipses")) {
-          list.push_back(Ellipse{e.at("x").get<double>(), e.at("y").get<double>(),
-                                 e.at("a").get<double>(), e.at("b").get<double>(),
-                                 e.at("angle").get<double>() * M_PI / 180.0});
-        }
-      }
-    } catch (const nlohmann::json::exception& ex) {
-      *error = path + ":" + std::to_string(lineNo) + ": " + ex.what();
-      return false;
-    }
-  }
-  return true;
-}
 
 double mean(const std::vector<double>& v) {
   double sum = 0;
@@ -120,7 +79,7 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
   }
   DetectionsFile file;
   std::string error;
-  if (!readDetections(args.detections, &file, &error)) {
+  if (!readDetectionsJsonl(args.detections, &file, &error)) {
     err << "dockring eval: " << error << "\n";
     return 2;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 
 #include "capture/frame_mailbox.h"
@@ -94,7 +95,7 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
   ResultQueue results;
   std::atomic<bool> stopping{false};
   std::atomic<int64_t> framesIn{0}, droppedSource{0};
-  std::string sourceError;
+  std::string sourceError, detectError;
   bool sourceFailed = false;
 
   std::thread capture([&] {
@@ -126,8 +127,16 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
       r.frame = std::move(c->frame);
       r.droppedSource = c->droppedSource;
       const bool tracking = options.track && options.mode == DetectMode::Ring;
-      r.detection =
-          tracking ? tracker.track(r.frame.image) : detector.detect(r.frame.image, options.mode);
+      try {
+        r.detection =
+            tracking ? tracker.track(r.frame.image) : detector.detect(r.frame.image, options.mode);
+      } catch (const std::exception& e) {
+        // A frame the detector refuses (too large, an odd channel count) ends the run with the
+        // reason; the capture thread stops on the closed mailbox.
+        detectError = "frame " + std::to_string(r.frame.sequence) + ": " + e.what();
+        mailbox.close();
+        break;
+      }
       r.fromWindow = tracking && tracker.answeredFromWindow();
       if (options.keepArcs) {
         copyArcs(tracking ? tracker.detector().arcs() : detector.arcs(),
@@ -199,8 +208,8 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
   summary.droppedSource = droppedSource;
   summary.droppedPipeline = mailbox.overwritten();
   summary.latencyMedianMs = median(latencies);
-  summary.sourceFailed = sourceFailed;
-  summary.error = sourceError;
+  summary.sourceFailed = sourceFailed || !detectError.empty();
+  summary.error = detectError.empty() ? sourceError : detectError;
   return summary;
 }
 

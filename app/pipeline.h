@@ -54,7 +54,7 @@ struct RunSummary {
   int64_t droppedSource = 0, droppedPipeline = 0;
   double seconds = 0;
   double latencyMedianMs = 0;
-  bool sourceFailed = false;  // the run ended on a source error (the frames before it all came)
+  bool sourceFailed = false;  // ended on a source error or a frame the detector refused
   std::string error;
   bool interrupted = false;  // ended by the stop flag, a bound, or the consumer
 };

@@ -9,7 +9,7 @@ add_library(dockring_capture
   video_file_source.cpp
 )
 target_include_directories(dockring_capture PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dockring_capture PUBLIC dockring_synth opencv_videoio opencv_imgcodecs
+target_link_libraries(dockring_capture PUBLIC dockring_detector dockring_synth opencv_videoio opencv_imgcodecs
   opencv_imgproc Threads::Threads)
 
 if(LIBV4L_FOUND)

@@ -9,6 +9,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "detector/detector.h"
+
 namespace dockring {
 
 namespace fs = std::filesystem;
@@ -77,6 +79,11 @@ ReadStatus ImagesSource::read(Frame* frame) {
     return fail(current_ + ": cannot decode (" + e.msg + ")");
   }
   if (image.empty()) return fail(current_ + ": cannot decode (unknown format or truncated)");
+  if (static_cast<long long>(image.rows) * image.cols > kMaxDetectPixels) {
+    return fail(current_ + ": image too large (" + std::to_string(image.cols) + "x" +
+                std::to_string(image.rows) + ", the limit is " + std::to_string(kMaxDetectPixels) +
+                " pixels)");
+  }
   if (realtime_ && fps_ > 0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / fps_));
   frame->image = image;
   frame->sequence = index;

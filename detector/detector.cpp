@@ -33,6 +33,11 @@ Detection EllipseDetector::detect(const cv::Mat& image, DetectMode mode) {
   arcs_.arcs.clear();
   candidates_.clear();
   if (image.empty() || image.rows < 8 || image.cols < 8) return result;
+  if (static_cast<long long>(image.rows) * image.cols > kMaxDetectPixels) {
+    throw std::length_error("frame too large (" + std::to_string(image.cols) + "x" +
+                            std::to_string(image.rows) + ", the limit is " +
+                            std::to_string(kMaxDetectPixels) + " pixels)");
+  }
   mode_ = mode;
 
   auto t = Clock::now();

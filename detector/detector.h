@@ -18,6 +18,10 @@
 
 namespace dockring {
 
+// Frames above this many pixels are refused (detect() throws std::length_error naming the size):
+// the detector's buffers take about 12 bytes a pixel, so a 20000x20000 frame would need 5 GB.
+constexpr long long kMaxDetectPixels = 100LL * 1000 * 1000;
+
 enum class DetectMode {
   Ring,  // the docking ring: at most one dark-inside ellipse
   All,   // every ellipse of either polarity, best first
@@ -51,7 +55,8 @@ class EllipseDetector {
   explicit EllipseDetector(const DetectorOptions& options = {});
 
   // Detects in a gray, BGR or BGRA image of any depth (see detectEdges); images smaller than
-  // 8x8 give no ellipse; other channel counts throw cv::Exception.
+  // 8x8 give no ellipse; other channel counts throw cv::Exception, frames above
+  // kMaxDetectPixels std::length_error.
   Detection detect(const cv::Mat& image, DetectMode mode);
 
   // The intermediate results of the last detect(), for drawing and tests.

@@ -36,6 +36,11 @@ std::vector<Eigen::Vector2d> clipByEdge(const std::vector<Eigen::Vector2d>& poly
 }
 }  // namespace
 
+bool isProperEllipse(const Ellipse& e) {
+  return std::isfinite(e.x) && std::isfinite(e.y) && std::isfinite(e.a) && std::isfinite(e.b) &&
+         std::isfinite(e.angleRad) && e.a > 0 && e.b > 0;
+}
+
 Ellipse canonicalEllipse(const Ellipse& e) {
   Ellipse c = e;
   if (c.b > c.a) {

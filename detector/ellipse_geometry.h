@@ -27,6 +27,9 @@ using Conic = Eigen::Matrix<double, 6, 1>;
 // Returns the same ellipse with a >= b and the angle in [0, pi).
 Ellipse canonicalEllipse(const Ellipse& e);
 
+// True when the centre and angle are finite and both axes positive and finite.
+bool isProperEllipse(const Ellipse& e);
+
 // Point of the ellipse at parameter t (radians), as in the convention above.
 Eigen::Vector2d ellipsePoint(const Ellipse& e, double t);
 

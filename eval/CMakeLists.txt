@@ -1,6 +1,7 @@
 # Scoring detections against truth: data set readers, the matching protocol, sequence metrics.
 add_library(dockring_eval
   dataset.cpp
+  detections_file.cpp
   matching.cpp
   sequence_metrics.cpp
   sequence_plot.cpp

@@ -23,8 +23,7 @@ bool parseDatasetKind(const std::string& name, DatasetKind* kind) {
   return true;
 }
 
-bool readGroundTruthText(const std::string& path, bool radians, std::vector<Ellipse>* out) {
-  std::ifstream in(path);
+bool parseGroundTruthText(std::istream& in, bool radians, std::vector<Ellipse>* out) {
   int n = 0;
   if (!(in >> n) || n < 0 || n > 100000) return false;
   out->clear();
@@ -33,9 +32,16 @@ bool readGroundTruthText(const std::string& path, bool radians, std::vector<Elli
     double angle = 0;
     if (!(in >> e.x >> e.y >> e.a >> e.b >> angle)) return false;
     e.angleRad = radians ? angle : angle * M_PI / 180.0;
+    // The public sets hold a few all-zero ellipses; they stay, as in the published scores.
+    if (!std::isfinite(e.x + e.y + e.a + e.b + e.angleRad)) return false;
     out->push_back(canonicalEllipse(e));
   }
   return true;
+}
+
+bool readGroundTruthText(const std::string& path, bool radians, std::vector<Ellipse>* out) {
+  std::ifstream in(path);
+  return in && parseGroundTruthText(in, radians, out);
 }
 
 std::vector<DatasetImage> loadDataset(DatasetKind kind, const std::string& dir,
@@ -68,19 +74,15 @@ std::vector<DatasetImage> loadDataset(DatasetKind kind, const std::string& dir,
   return set;
 }
 
-std::vector<TruthRecord> readTruthJsonl(const std::string& path, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = path + ": cannot open";
-    return {};
-  }
+std::vector<TruthRecord> parseTruthJsonl(std::istream& in, const std::string& name,
+                                         std::string* error) {
   std::vector<TruthRecord> records;
   std::string line;
   int lineNo = 0;
   while (std::getline(in, line)) {
     ++lineNo;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = path + ":" + std::to_string(lineNo) + ": ";
+    const std::string where = name + ":" + std::to_string(lineNo) + ": ";
     try {
       const auto j = nlohmann::json::parse(line);
       TruthRecord r;
@@ -89,8 +91,8 @@ std::vector<TruthRecord> readTruthJsonl(const std::string& path, std::string* er
       if (!e.is_null()) {
         Ellipse el{e.at("x").get<double>(), e.at("y").get<double>(), e.at("a").get<double>(),
                    e.at("b").get<double>(), e.at("angle").get<double>() * M_PI / 180.0};
-        if (!(el.a > 0 && el.b > 0)) {
-          *error = where + "axes must be positive";
+        if (!isProperEllipse(el)) {
+          *error = where + "an ellipse needs a finite centre and positive finite axes";
           return {};
         }
         r.ellipse = canonicalEllipse(el);
@@ -102,6 +104,15 @@ std::vector<TruthRecord> readTruthJsonl(const std::string& path, std::string* er
     }
   }
   return records;
+}
+
+std::vector<TruthRecord> readTruthJsonl(const std::string& path, std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path + ": cannot open";
+    return {};
+  }
+  return parseTruthJsonl(in, path, error);
 }
 
 }  // namespace dockring

@@ -1,6 +1,7 @@
 // Readers of the public ellipse data sets and of the project's JSON-lines truth files.
 #pragma once
 
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,8 @@ std::vector<DatasetImage> loadDataset(DatasetKind kind, const std::string& dir, 
 // Reads a ground-truth text file: N, then N lines "x y a b angle" (angle in radians when
 // `radians`, else degrees). False on a malformed file.
 bool readGroundTruthText(const std::string& path, bool radians, std::vector<Ellipse>* out);
+// The same from a stream; every number must be finite.
+bool parseGroundTruthText(std::istream& in, bool radians, std::vector<Ellipse>* out);
 
 // One line of a truth.jsonl: {"image": ..., "ellipse": {x, y, a, b, angle (degrees)} | null}.
 struct TruthRecord {
@@ -35,5 +38,8 @@ struct TruthRecord {
 
 // Reads a truth.jsonl file; sets `error` (naming the file and line) on failure.
 std::vector<TruthRecord> readTruthJsonl(const std::string& path, std::string* error);
+// The same from a stream; `name` stands for the file in errors.
+std::vector<TruthRecord> parseTruthJsonl(std::istream& in, const std::string& name,
+                                         std::string* error);
 
 }  // namespace dockring

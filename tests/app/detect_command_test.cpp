@@ -48,6 +48,21 @@ TEST_CASE("detect prints one JSON line per image in input order, errors included
   CHECK(j[3]["ellipses"] == j[0]["ellipses"]);
 }
 
+TEST_CASE("detect refuses an image above the pixel limit with its size, and goes on") {
+  const cv::Mat huge(9000, 12000, CV_8UC1, cv::Scalar(0));  // 108 Mpixels
+  REQUIRE(cv::imwrite("detect_test_huge.png", huge, {cv::IMWRITE_PNG_COMPRESSION, 1}));
+  const auto scene = dockring::drawDemoScene(320, 240, 3);
+  REQUIRE(cv::imwrite("detect_test_small.png", scene.image));
+  dockring::DetectArgs args;
+  args.images = {"detect_test_huge.png", "detect_test_small.png"};
+  std::ostringstream out, err;
+  CHECK(dockring::runDetect(args, out, err) == 1);
+  const auto j = lines(out.str());
+  REQUIRE(j.size() == 2);
+  CHECK(j[0]["error"] == "image too large (12000x9000, the limit is 100000000 pixels)");
+  CHECK(j[1]["ellipses"].size() == 1);
+}
+
 TEST_CASE("detect with a bad config exits 2 before any image") {
   std::ofstream("detect_test_config.json") << R"({"edges": {"canny_low": "x"}})";
   dockring::DetectArgs args;

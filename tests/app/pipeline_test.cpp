@@ -21,7 +21,7 @@ class ScriptedSource : public FrameSource {
   ReadStatus read(Frame* frame) override {
     if (next_ == count_) return failAtEnd_ ? fail("camera unplugged") : ReadStatus::End;
     if (live_) std::this_thread::sleep_for(period_);
-    frame->image = image_;
+    frame->image = next_ == badFrame ? cv::Mat(120, 160, CV_8UC2, cv::Scalar(0, 0)) : image_;
     frame->sequence = next_;
     // Every 10th frame the "driver" lost one before it.
     frame->droppedBefore = next_ > 0 && next_ % 10 == 0 ? 1 : 0;
@@ -31,6 +31,8 @@ class ScriptedSource : public FrameSource {
   }
   bool live() const override { return live_; }
   double fps() const override { return 0; }
+
+  int badFrame = -1;  // this frame has two channels, which the detector refuses
 
  private:
   int count_, next_ = 0;
@@ -87,6 +89,21 @@ TEST_CASE("a source failure ends the run after every frame before it", "[pipelin
   CHECK(n == 25);
   CHECK(s.sourceFailed);
   CHECK(s.error == "camera unplugged");
+}
+
+TEST_CASE("a frame the detector refuses ends the run with its reason", "[pipeline]") {
+  ScriptedSource source(20, false, {});
+  source.badFrame = 4;
+  int64_t delivered = 0;
+  const RunSummary s = runPipeline(source, {}, [&](const FrameResult&) {
+    ++delivered;
+    return true;
+  });
+  CHECK(delivered == 4);
+  CHECK(s.framesProcessed == 4);
+  CHECK(s.sourceFailed);
+  CHECK(s.error.rfind("frame 4: ", 0) == 0);
+  CHECK(s.error.find("channels") != std::string::npos);
 }
 
 TEST_CASE("the frame bound, the stop flag and the consumer each end a run", "[pipeline]") {

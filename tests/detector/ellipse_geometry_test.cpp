@@ -108,3 +108,12 @@ TEST_CASE("IoU: identical is 1, disjoint 0, and two circles match the lens area"
   CHECK(dockring::ellipseIoU({3, 4, 20, 10, 0.5}, {3, 4, 18, 9, 0.5}) ==
         Approx(0.81).epsilon(1e-4));
 }
+
+TEST_CASE("isProperEllipse: finite numbers and positive axes") {
+  CHECK(dockring::isProperEllipse(Ellipse{1, 2, 3, 1, 0.5}));
+  CHECK_FALSE(dockring::isProperEllipse(Ellipse{1, 2, 0, 1, 0}));
+  CHECK_FALSE(dockring::isProperEllipse(Ellipse{1, 2, 3, -1, 0}));
+  CHECK_FALSE(dockring::isProperEllipse(Ellipse{NAN, 2, 3, 1, 0}));
+  CHECK_FALSE(dockring::isProperEllipse(Ellipse{1, 2, INFINITY, 1, 0}));
+  CHECK_FALSE(dockring::isProperEllipse(Ellipse{1, 2, 3, 1, NAN}));
+}

@@ -1,5 +1,6 @@
 // Strange frames the detector must answer quickly and without crashing.
 #include <chrono>
+#include <stdexcept>
 
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
@@ -37,6 +38,20 @@ TEST_CASE("tiny and degenerate frames give no ellipse", "[hostile]") {
     CHECK(detector.detect(cv::Mat(480, 640, CV_8UC1, cv::Scalar(value)), DetectMode::All)
               .ellipses.empty());
   }
+}
+
+TEST_CASE("a 20000x20000 frame is refused with the pixel limit, before any buffer", "[hostile]") {
+  EllipseDetector detector;
+  const cv::Mat huge(20000, 20000, CV_8UC1);  // never touched: the refusal comes first
+  try {
+    detector.detect(huge, DetectMode::Ring);
+    FAIL("no exception");
+  } catch (const std::length_error& e) {
+    CHECK(std::string(e.what()) == "frame too large (20000x20000, the limit is 100000000 pixels)");
+  }
+  CHECK(detector.edges().gray.total() < 1000u * 1000u);
+  // The largest frame a camera may be asked for (8192x8192 = 67 Mpixels) is under the limit.
+  CHECK(8192LL * 8192 <= kMaxDetectPixels);
 }
 
 TEST_CASE("16-bit, float, signed and 4-channel frames are converted and detected", "[hostile]") {

@@ -1,6 +1,7 @@
 add_executable(eval_tests
   ../catch_main.cpp
   dataset_test.cpp
+  detections_file_test.cpp
   matching_test.cpp
   sequence_metrics_test.cpp
 )
