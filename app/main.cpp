@@ -69,6 +69,10 @@ void addRunOptions(CLI::App* run, dockring::RunArgs* a) {
   run->add_option("--frame-timeout", a->sourceOptions.frameTimeoutSeconds,
                   "Live sources: no frame for this many seconds ends the run")
       ->check(CLI::PositiveNumber);
+  run->add_option("--reconnect", a->reconnect,
+                  "Live cameras: when the camera is lost, open it again once a second for up to "
+                  "this many seconds (default: the run ends with the error)")
+      ->check(CLI::PositiveNumber);
   run->add_flag("--all", a->all, "Every ellipse instead of the docking ring");
   run->add_flag("--no-track", a->noTrack, "Search the full frame every frame");
   run->add_option("--config", a->config, "JSON file of detector options");

@@ -6,11 +6,13 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <ostream>
 
 #include "app/config_file.h"
 #include "app/detection_json.h"
 #include "app/synth_command.h"
+#include "capture/reconnecting_source.h"
 
 namespace dockring {
 
@@ -131,6 +133,18 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
     return 1;
   }
   for (const std::string& note : source->notes()) err << args.source << ": " << note << "\n";
+  // The capture thread tells of losses and reconnections; the stats lines come from this one.
+  std::mutex errMutex;
+  if (args.reconnect > 0 && source->live()) {
+    auto reopen = [uri = args.source, sourceOptions](std::string* why) {
+      return openSource(uri, sourceOptions, why);
+    };
+    auto tell = [&err, &errMutex, uri = args.source](const std::string& event) {
+      std::lock_guard<std::mutex> lock(errMutex);
+      err << uri << ": " << event << "\n" << std::flush;
+    };
+    source = std::make_unique<ReconnectingSource>(std::move(source), reopen, args.reconnect, tell);
+  }
   // Files play in the window at their own rate; MP4s keep the source's rate.
   render.fps = source->fps() > 0 ? source->fps() : 30.0;
   render.paceWindow = !source->live();
@@ -175,6 +189,7 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
         return true;
       },
       [&](const PipelineStats& s) {
+        std::lock_guard<std::mutex> lock(errMutex);
         if (!args.quiet) printStats(args.source, s, err);
       });
 

@@ -24,6 +24,7 @@ struct RunArgs {
   std::vector<std::string> sinks;     // window, mp4:PATH, png:DIR, none
   int64_t frames = 0;                 // bound on processed frames, 0 = none
   double duration = 0;                // bound in seconds, 0 = none
+  double reconnect = 0;               // live sources: reopen a lost camera for this long, 0 = off
   bool all = false;                   // every ellipse instead of the ring
   bool noTrack = false;               // full-frame search on every frame
   std::string config;                 // JSON file of detector options

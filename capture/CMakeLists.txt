@@ -4,6 +4,7 @@
 
 add_library(dockring_capture
   frame_source.cpp
+  reconnecting_source.cpp
   images_source.cpp
   synth_source.cpp
   video_file_source.cpp

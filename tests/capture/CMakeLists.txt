@@ -3,6 +3,7 @@ set(CAPTURE_TESTS
   frame_id_gap_test.cpp
   frame_mailbox_test.cpp
   images_source_test.cpp
+  reconnecting_source_test.cpp
   synth_source_test.cpp
   video_file_source_test.cpp
 )

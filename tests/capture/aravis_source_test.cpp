@@ -43,16 +43,17 @@ void drawRing(ArvBuffer* buffer, void*, guint32, guint32, ArvPixelFormat format)
 // A GigE Vision fake camera on loopback, as a child process, with its own serial.
 class FakeGigECamera {
  public:
-  explicit FakeGigECamera(const std::string& serial) : serial_(serial) {
+  explicit FakeGigECamera(const std::string& serial) : serial_(serial) { start(); }
+  ~FakeGigECamera() { kill(); }
+  void start() {
     const char* argv[] = {"arv-fake-gv-camera-0.8", "-i",   "127.0.0.1", "-s",
-                          serial.c_str(),           nullptr};
+                          serial_.c_str(),          nullptr};
     REQUIRE(posix_spawnp(&pid_, argv[0], nullptr, nullptr, const_cast<char**>(argv), environ) == 0);
     // Up when Aravis lists it.
     for (int i = 0; i < 50 && !listed(); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     REQUIRE(listed());
   }
-  ~FakeGigECamera() { kill(); }
   std::string id() const { return "Aravis-Fake-" + serial_; }
   void kill() {
     if (pid_ <= 0) return;
@@ -180,6 +181,41 @@ TEST_CASE("killing the GigE camera mid-run ends the run with the error, frames s
   CHECK((message.find("camera lost") != std::string::npos ||
          message.find("no frame for") != std::string::npos));
   CHECK(wholeJsonLines(detections) >= 5);
+}
+
+TEST_CASE("with --reconnect, a GigE camera killed and restarted mid-run: the run goes on",
+          "[aravis][gige]") {
+  fs::create_directories(kDir);
+  FakeGigECamera camera("DR03");
+  const fs::path detections = kDir / "reconnect.jsonl", out = kDir / "reconnect.out",
+                 err = kDir / "reconnect.err";
+  fs::remove(detections);
+  const std::string cmd = std::string(DOCKRING_BINARY) +
+                          " run --quiet --frame-timeout 2 --reconnect 30 --frames 60 --source "
+                          "aravis:" +
+                          camera.id() + " --detections " + detections.string() + " >" +
+                          out.string() + " 2>" + err.string();
+  std::thread restarter([&] {
+    // Kill it once the run has written some frames, and start it again 2 s later.
+    for (int i = 0; i < 100; ++i) {
+      std::error_code ec;
+      if (fs::exists(detections, ec) && fs::file_size(detections, ec) > 2000) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    camera.kill();
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    camera.start();
+  });
+  const int status = std::system(cmd.c_str());
+  restarter.join();
+  const std::string message = slurp(err);
+  INFO(message << slurp(out));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(wholeJsonLines(detections) == 60);
+  CHECK(message.find("; reconnecting for up to 30.0 s") != std::string::npos);
+  CHECK(message.find("reconnected after ") != std::string::npos);
+  CHECK(slurp(out).find("reconnections 1") != std::string::npos);
 }
 
 }  // namespace dockring
