@@ -30,6 +30,9 @@ void onStopSignal(int signal) {
 }
 
 void installStopHandlers() {
+  // A file over the size limit (ulimit -f) then fails its write with EFBIG, which the sinks
+  // report, instead of killing the process with its outputs unfinished.
+  std::signal(SIGXFSZ, SIG_IGN);
   struct sigaction action {};
   action.sa_handler = onStopSignal;
   sigemptyset(&action.sa_mask);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <ostream>
@@ -168,6 +169,8 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
 
   const auto start = std::chrono::steady_clock::now();
   bool writeFailed = false;
+  int writeError = 0;
+  uintmax_t wholeBytes = 0;  // the detections file's size after its last whole line
   const RunSummary summary = runPipeline(
       *source, pipeline,
       [&](const FrameResult& r) {
@@ -175,9 +178,11 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
           // Flushed per line: a crash or a kill later still leaves whole lines.
           detections << runResultToJson(r, start).dump() << "\n" << std::flush;
           if (!detections) {
+            writeError = errno;
             writeFailed = true;
             return false;
           }
+          wholeBytes = static_cast<uintmax_t>(detections.tellp());
         }
         totalMs += r.detection.ms.total;
         o.worstMs = std::max(o.worstMs, r.detection.ms.total);
@@ -215,7 +220,11 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
     out << args.source << ": " << stats << "\n";
   }
   if (writeFailed) {
-    o.error = "writing " + args.detections + " failed (" + std::strerror(errno) + ")";
+    // A full disk can take half a line: cut back to the last whole one.
+    detections.close();
+    std::error_code ec;
+    std::filesystem::resize_file(args.detections, wholeBytes, ec);
+    o.error = "writing " + args.detections + " failed (" + std::strerror(writeError) + ")";
     err << "dockring run: " << o.error << "; the lines before it are whole\n";
     return 1;
   }

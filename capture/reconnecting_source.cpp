@@ -51,8 +51,8 @@ ReadStatus ReconnectingSource::waitForCamera(Frame* frame) {
     return fail(lostReason_ + "; not back within " + seconds(giveUpSeconds_));
   }
   if (now - lastTry_ < retryPeriod_) {
-    std::this_thread::sleep_for(std::min<Clock::duration>(std::chrono::milliseconds(100),
-                                                          retryPeriod_ - (now - lastTry_)));
+    std::this_thread::sleep_for(
+        std::min<Clock::duration>(std::chrono::milliseconds(100), retryPeriod_ - (now - lastTry_)));
     return ReadStatus::Frame;
   }
   lastTry_ = now;

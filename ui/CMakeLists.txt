@@ -9,6 +9,9 @@ add_library(dockring_ui
 )
 target_include_directories(dockring_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dockring_ui PUBLIC dockring_detector opencv_imgproc opencv_imgcodecs opencv_videoio)
+# The MP4 sink writes through FFmpeg itself (OpenCV's writer cannot fragment an MP4).
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+target_link_libraries(dockring_ui PRIVATE PkgConfig::LIBAV)
 
 find_package(glfw3 3.3 QUIET)
 set(OpenGL_GL_PREFERENCE GLVND)

@@ -1,8 +1,54 @@
 #include "ui/mp4_sink.h"
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/error.h>
+#include <libavutil/log.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
 namespace dockring {
+
+struct Mp4Sink::Encoder {
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  SwsContext* scaler = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  bool headerWritten = false;
+
+  ~Encoder() {
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    sws_freeContext(scaler);
+    avcodec_free_context(&codec);
+    if (format != nullptr && format->pb != nullptr) avio_closep(&format->pb);
+    avformat_free_context(format);
+  }
+};
+
+namespace {
+
+std::string avError(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {0};
+  av_strerror(code, text, sizeof text);
+  return text;
+}
+
+}  // namespace
+
+Mp4Sink::Mp4Sink() = default;
+
+Mp4Sink::~Mp4Sink() {
+  close();
+}
 
 std::unique_ptr<Mp4Sink> Mp4Sink::open(const std::string& path, double fps, std::string* error) {
   std::string reason;
@@ -16,39 +62,141 @@ std::unique_ptr<Mp4Sink> Mp4Sink::open(const std::string& path, double fps, std:
   return sink;
 }
 
+bool Mp4Sink::failed(const std::string& what, int code) {
+  if (error_.empty()) error_ = what + " " + path_ + " failed (" + avError(code) + ")";
+  return false;
+}
+
+bool Mp4Sink::start(cv::Size size) {
+  // The reasons reach the user through error(); FFmpeg's own log would only repeat them.
+  av_log_set_level(AV_LOG_FATAL);
+  encoder_ = std::make_unique<Encoder>();
+  Encoder& e = *encoder_;
+  int rc = avformat_alloc_output_context2(&e.format, nullptr, "mp4", path_.c_str());
+  if (rc < 0) return failed("opening", rc);
+  const AVCodec* h264 = avcodec_find_encoder(AV_CODEC_ID_H264);
+  if (h264 == nullptr) return failed("opening", AVERROR_ENCODER_NOT_FOUND);
+  e.stream = avformat_new_stream(e.format, nullptr);
+  e.codec = avcodec_alloc_context3(h264);
+  if (e.stream == nullptr || e.codec == nullptr) return failed("opening", AVERROR(ENOMEM));
+  const AVRational rate = av_d2q(fps_, 100000);
+  e.codec->width = size.width;
+  e.codec->height = size.height;
+  e.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+  e.codec->framerate = rate;
+  e.codec->time_base = av_inv_q(rate);
+  // A key frame a second: each one closes a fragment, so at most a second is lost at a cut.
+  e.codec->gop_size = std::max(1, static_cast<int>(std::lround(fps_)));
+  if (e.format->oformat->flags & AVFMT_GLOBALHEADER) e.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  AVDictionary* codecOptions = nullptr;
+  av_dict_set(&codecOptions, "preset", "veryfast", 0);
+  rc = avcodec_open2(e.codec, h264, &codecOptions);
+  av_dict_free(&codecOptions);
+  if (rc < 0) return failed("opening the H.264 encoder for", rc);
+  avcodec_parameters_from_context(e.stream->codecpar, e.codec);
+  e.stream->time_base = e.codec->time_base;
+  rc = avio_open(&e.format->pb, path_.c_str(), AVIO_FLAG_WRITE);
+  if (rc < 0) return failed("opening", rc);
+  AVDictionary* muxOptions = nullptr;
+  av_dict_set(&muxOptions, "movflags", "frag_keyframe+empty_moov+default_base_moof", 0);
+  rc = avformat_write_header(e.format, &muxOptions);
+  av_dict_free(&muxOptions);
+  if (rc < 0) return failed("writing", rc);
+  e.headerWritten = true;
+  e.scaler = sws_getContext(size.width, size.height, AV_PIX_FMT_BGR24, size.width, size.height,
+                            AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  e.frame = av_frame_alloc();
+  e.packet = av_packet_alloc();
+  if (e.scaler == nullptr || e.frame == nullptr || e.packet == nullptr)
+    return failed("opening", AVERROR(ENOMEM));
+  e.frame->format = AV_PIX_FMT_YUV420P;
+  e.frame->width = size.width;
+  e.frame->height = size.height;
+  rc = av_frame_get_buffer(e.frame, 0);
+  return rc < 0 ? failed("opening", rc) : true;
+}
+
 bool Mp4Sink::write(const cv::Mat& frame) {
-  if (!writer_.isOpened()) {
+  if (closed_ || !error_.empty()) return false;
+  if (!encoder_) {
     // H.264 in 4:2:0 needs even sizes.
     size_ = {frame.cols + frame.cols % 2, frame.rows + frame.rows % 2};
     if (size_ != frame.size()) {
       note_ = std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + " padded to " +
               std::to_string(size_.width) + "x" + std::to_string(size_.height) + " for H.264";
     }
-    writer_.open(path_, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps_, size_);
-    if (!writer_.isOpened()) {
-      error_ = "cannot open " + path_ + " for H.264 (no encoder, or the path went away)";
-      return false;
+    if (!start(size_)) return false;
+  }
+  const cv::Mat* bgr = &frame;
+  if (frame.type() != CV_8UC3) {
+    cv::cvtColor(frame, fitted_, frame.channels() == 4 ? cv::COLOR_BGRA2BGR : cv::COLOR_GRAY2BGR);
+    bgr = &fitted_;
+  }
+  if (bgr->size() != size_) {
+    cv::Mat resized;
+    if (bgr->cols <= size_.width && bgr->rows <= size_.height) {
+      cv::copyMakeBorder(*bgr, resized, 0, size_.height - bgr->rows, 0, size_.width - bgr->cols,
+                         cv::BORDER_REPLICATE);
+    } else {
+      cv::resize(*bgr, resized, size_, 0, 0, cv::INTER_AREA);
     }
+    fitted_ = resized;
+    bgr = &fitted_;
   }
-  if (frame.size() == size_) {
-    writer_.write(frame);
-  } else if (frame.cols <= size_.width && frame.rows <= size_.height) {
-    cv::Mat padded;
-    cv::copyMakeBorder(frame, padded, 0, size_.height - frame.rows, 0, size_.width - frame.cols,
-                       cv::BORDER_REPLICATE);
-    writer_.write(padded);
-  } else {
-    cv::Mat fitted;
-    cv::resize(frame, fitted, size_, 0, 0, cv::INTER_AREA);
-    writer_.write(fitted);
-  }
+  if (!encode(*bgr)) return false;
   ++frames_;
   return true;
 }
 
-bool Mp4Sink::close() {
-  if (writer_.isOpened()) writer_.release();
+bool Mp4Sink::encode(const cv::Mat& bgr) {
+  Encoder& e = *encoder_;
+  int rc = av_frame_make_writable(e.frame);
+  if (rc < 0) return failed("encoding for", rc);
+  const cv::Mat continuous = bgr.isContinuous() ? bgr : bgr.clone();
+  const uint8_t* planes[1] = {continuous.data};
+  const int strides[1] = {static_cast<int>(continuous.step)};
+  sws_scale(e.scaler, planes, strides, 0, size_.height, e.frame->data, e.frame->linesize);
+  e.frame->pts = frames_;
+  rc = avcodec_send_frame(e.codec, e.frame);
+  if (rc < 0) return failed("encoding for", rc);
+  return drain();
+}
+
+// Writes every packet the encoder has ready; the file's own error (a full disk) is checked too,
+// since the muxer's buffered writes report it late.
+bool Mp4Sink::drain() {
+  Encoder& e = *encoder_;
+  for (;;) {
+    int rc = avcodec_receive_packet(e.codec, e.packet);
+    if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) break;
+    if (rc < 0) return failed("encoding for", rc);
+    if (e.packet->duration == 0) e.packet->duration = 1;  // one frame, in the codec's time base
+    av_packet_rescale_ts(e.packet, e.codec->time_base, e.stream->time_base);
+    e.packet->stream_index = e.stream->index;
+    rc = av_interleaved_write_frame(e.format, e.packet);
+    if (rc < 0) return failed("writing", rc);
+  }
+  if (e.format->pb->error < 0) return failed("writing", e.format->pb->error);
   return true;
+}
+
+bool Mp4Sink::close() {
+  if (closed_) return error_.empty();
+  closed_ = true;
+  if (!encoder_) return error_.empty();
+  Encoder& e = *encoder_;
+  bool ok = error_.empty();
+  if (ok && e.headerWritten) {
+    int rc = avcodec_send_frame(e.codec, nullptr);  // flush the encoder's delayed frames
+    ok = rc >= 0 ? drain() : failed("encoding for", rc);
+    if (ok && (rc = av_write_trailer(e.format)) < 0) ok = failed("finishing", rc);
+    if (ok) {
+      avio_flush(e.format->pb);
+      if (e.format->pb->error < 0) ok = failed("writing", e.format->pb->error);
+    }
+  }
+  encoder_.reset();
+  return ok;
 }
 
 }  // namespace dockring

@@ -3,6 +3,7 @@ add_executable(app_tests
   config_file_test.cpp
   detect_command_test.cpp
   eval_command_test.cpp
+  output_faults_test.cpp
   pipeline_test.cpp
   render_session_test.cpp
   run_command_test.cpp

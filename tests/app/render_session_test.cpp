@@ -10,6 +10,7 @@
 
 #include "app/run_command.h"
 #include "tests/child_process.h"
+#include "tests/ffprobe.h"
 #include "tests/json_lines.h"
 
 namespace dockring {
@@ -52,22 +53,6 @@ int greenPixels(const cv::Mat& image) {
     for (int x = 0; x < image.cols; ++x) n += isGreen(image.at<cv::Vec3b>(y, x));
   }
   return n;
-}
-
-std::string probeFrames(const fs::path& mp4) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(
-      popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-             "stream=codec_name,nb_read_frames "
-             "-of csv=p=0 " +
-             mp4.string())
-                .c_str(),
-            "r"),
-      pclose);
-  char buffer[128] = {0};
-  if (!pipe || !fgets(buffer, sizeof buffer, pipe.get())) return "";
-  std::string s(buffer);
-  while (!s.empty() && s.back() == '\n') s.pop_back();
-  return s;
 }
 
 }  // namespace
@@ -118,7 +103,7 @@ TEST_CASE("SIGINT mid-recording leaves a playable MP4 with every frame written",
   CHECK(run.wait(10s) == 0);
   const size_t frames = test::readJsonLines(detections).size();
   CHECK(frames >= 20);
-  CHECK(probeFrames(mp4) == "h264," + std::to_string(frames));
+  CHECK(test::probeFrames(mp4) == "h264," + std::to_string(frames));
 }
 
 TEST_CASE("an unknown sink is refused before any capture", "[render]") {

@@ -76,7 +76,8 @@ TEST_CASE("a camera that does not come back ends the run after the give-up time"
   ReadStatus last = ReadStatus::End;
   const auto start = std::chrono::steady_clock::now();
   const std::vector<int64_t> seen = readFrames(source, 100, &last);
-  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double took =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   CHECK(seen.size() == 2);
   REQUIRE(last == ReadStatus::Error);
   CHECK(source.error() == "camera lost (control channel lost); not back within 0.3 s");

@@ -2,9 +2,12 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <random>
 
 #include <catch2/catch.hpp>
 
+#include "detector/detector.h"
 #include "tests/capture/test_video.h"
 
 namespace dockring {
@@ -100,6 +103,49 @@ TEST_CASE("a truncated MP4 ends with an error, never a silent short read", "[vid
   REQUIRE(status == ReadStatus::Error);
   CHECK(source->error() ==
         "the stream ends after " + std::to_string(n) + " of 24 frames (truncated or corrupt)");
+}
+
+TEST_CASE("bit-flipped MP4s: an answer or a clear error, never a crash or a hang", "[video]") {
+  std::ifstream in(synthMp4(), std::ios::binary);
+  const std::string original((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+  REQUIRE(original.size() > 10000);
+  EllipseDetector detector;
+  std::mt19937 random(11);
+  int opened = 0, failedCleanly = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    // Flips in the whole file, in the frames only, and in the index at the end.
+    std::string bytes = original;
+    const size_t from = trial % 3 == 2 ? bytes.size() * 9 / 10 : (trial % 3 == 1 ? 4096 : 0);
+    std::uniform_int_distribution<size_t> where(from, bytes.size() - 1);
+    for (int k = 0; k < 40; ++k) bytes[where(random)] ^= static_cast<char>(1 << (k % 8));
+    const std::string path = (kDir / ("flipped_" + std::to_string(trial) + ".mp4")).string();
+    std::ofstream(path, std::ios::binary).write(bytes.data(), bytes.size());
+    INFO("trial " << trial);
+    std::string error;
+    auto source = VideoFileSource::open(path, {}, &error);
+    if (!source) {
+      CHECK_FALSE(error.empty());
+      CHECK(error.find('\n') == std::string::npos);
+      ++failedCleanly;
+      continue;
+    }
+    ++opened;
+    Frame f;
+    ReadStatus status = ReadStatus::Frame;
+    int n = 0;
+    while (n < 100 && (status = source->read(&f)) == ReadStatus::Frame) {
+      ++n;
+      REQUIRE_FALSE(f.image.empty());
+      detector.detect(f.image, DetectMode::Ring);
+    }
+    CHECK(n < 100);  // it ends
+    if (status == ReadStatus::Error) {
+      CHECK_FALSE(source->error().empty());
+      ++failedCleanly;
+    }
+  }
+  CHECK(opened + failedCleanly >= 12);
 }
 
 }  // namespace dockring
