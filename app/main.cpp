@@ -111,7 +111,15 @@ int runDemo(const std::string& outPath) {
 
 }  // namespace
 
+static void restoreDefaultStop() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
 int main(int argc, char** argv) {
+  // Before anything else, so a stop signal during start-up still finishes the run's outputs;
+  // the commands that never look at the flag get the default action back below.
+  installStopHandlers();
   CLI::App app{"dockring: real-time docking ring detection (Zhang, Pan & Ma, Sensors 2019)"};
   app.require_subcommand(0, 1);
 
@@ -197,13 +205,16 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (*annotate) {
-    installStopHandlers();
     return dockring::runAnnotate(annotateArgs, &g_stopRequested, std::cout, std::cerr);
   }
 
   if (*run) {
-    installStopHandlers();
     return dockring::runRun(runArgs, &g_stopRequested, std::cout, std::cerr);
+  }
+  const bool runsToStop = !*devices && !*bench && !*synth && !*eval && !*detect && !*demo;
+  if (!runsToStop) {
+    restoreDefaultStop();
+    if (g_stopRequested) return 130;  // stopped while starting
   }
   if (*devices) return dockring::runDevices(devicesJson, devicesFake, std::cout);
 
@@ -225,6 +236,5 @@ int main(int argc, char** argv) {
 
   if (*detect) return dockring::runDetect(detectArgs, std::cout, std::cerr);
   if (*demo) return runDemo(demoOut);
-  installStopHandlers();
   return dockring::runDefault(headless, &g_stopRequested, std::cout, std::cerr);
 }

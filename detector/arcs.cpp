@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace dockring {
 
@@ -49,15 +51,35 @@ void classifyArc(int gradQuadrant, double sagittaSign, ArcQuadrant* quadrant, Po
 namespace {
 
 // Lists the edge pixels (row-major, as a scan would meet them) and labels each with its gradient
-// quadrant + 1; every other pixel is 0. Only the few edge pixels are visited one by one.
+// quadrant + 1; every other pixel is 0. The scan skips eight empty pixels at a time: edges are
+// a few percent of a frame.
 void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* labels,
                             std::vector<cv::Point>* edgePixels) {
   labels->create(edges.edges.size(), CV_8UC1);
   labels->setTo(0);
-  cv::findNonZero(edges.edges, *edgePixels);
-  for (const cv::Point& p : *edgePixels) {
-    labels->at<uchar>(p) =
-        static_cast<uchar>(gradientQuadrant(edges.dx.at<short>(p), edges.dy.at<short>(p)) + 1);
+  edgePixels->clear();
+  const int w = edges.edges.cols;
+  for (int y = 0; y < edges.edges.rows; ++y) {
+    const uchar* e = edges.edges.ptr<uchar>(y);
+    const short* dx = edges.dx.ptr<short>(y);
+    const short* dy = edges.dy.ptr<short>(y);
+    uchar* l = labels->ptr<uchar>(y);
+    auto visit = [&](int x) {
+      edgePixels->push_back({x, y});
+      l[x] = static_cast<uchar>(gradientQuadrant(dx[x], dy[x]) + 1);
+    };
+    int x = 0;
+    for (; x + 8 <= w; x += 8) {
+      uint64_t word;
+      std::memcpy(&word, e + x, sizeof word);
+      if (word == 0) continue;
+      for (int k = x; k < x + 8; ++k) {
+        if (e[k]) visit(k);
+      }
+    }
+    for (; x < w; ++x) {
+      if (e[x]) visit(x);
+    }
   }
 }
 

@@ -19,8 +19,9 @@ std::string EdgeOptions::Check() const {
 namespace {
 
 // 8-bit gray of any depth: 16-bit scaled by 1/256 (the high byte), signed and floating-point
-// images stretched from their minimum to their maximum (their range is not known).
-void toGray8(const cv::Mat& image, cv::Mat* gray, cv::Mat* scratch) {
+// images stretched from their minimum to their maximum (their range is not known). Returns
+// `image` itself when it already is 8-bit gray, else the converted copy in `gray`.
+const cv::Mat& toGray8(const cv::Mat& image, cv::Mat* gray, cv::Mat* scratch) {
   const int channels = image.channels();
   if (channels != 1 && channels != 3 && channels != 4) {
     CV_Error(cv::Error::BadNumChannels, "detectEdges: 1, 3 or 4 channels expected");
@@ -38,20 +39,21 @@ void toGray8(const cv::Mat& image, cv::Mat* gray, cv::Mat* scratch) {
     }
     src = scratch;
   }
-  if (channels == 1) {
-    src->copyTo(*gray);
-  } else {
-    cv::cvtColor(*src, *gray, channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
-  }
+  if (channels == 1) return *src;
+  cv::cvtColor(*src, *gray, channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+  return *gray;
 }
 
 }  // namespace
 
 void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out) {
-  toGray8(image, &out->gray, &out->converted);
+  const cv::Mat& gray = toGray8(image, &out->gray, &out->converted);
   if (options.blurKernel > 0) {
-    cv::GaussianBlur(out->gray, out->gray, cv::Size(options.blurKernel, options.blurKernel),
+    // Blurred straight into out->gray: an 8-bit gray input is read in place, not copied.
+    cv::GaussianBlur(gray, out->gray, cv::Size(options.blurKernel, options.blurKernel),
                      options.blurSigma, options.blurSigma, cv::BORDER_REPLICATE);
+  } else if (&gray != &out->gray) {
+    gray.copyTo(out->gray);
   }
   // Both 3x3 Sobel derivatives in one pass (the same values as two cv::Sobel calls).
   cv::spatialGradient(out->gray, out->dx, out->dy, 3, cv::BORDER_REPLICATE);

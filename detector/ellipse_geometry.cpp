@@ -16,23 +16,25 @@ double polygonArea(const std::vector<Eigen::Vector2d>& p) {
   return 0.5 * twice;
 }
 
-// Keeps the part of `poly` on the left of the directed edge a->b.
-std::vector<Eigen::Vector2d> clipByEdge(const std::vector<Eigen::Vector2d>& poly,
-                                        const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  std::vector<Eigen::Vector2d> out;
-  out.reserve(poly.size() + 2);
+// Keeps the part of `poly` on the left of the directed edge a->b, into `out` (reused, so the
+// clipping loop allocates nothing after its first pass).
+void clipByEdge(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& a,
+                const Eigen::Vector2d& b, std::vector<Eigen::Vector2d>* out) {
+  out->clear();
   const Eigen::Vector2d d = b - a;
   auto side = [&](const Eigen::Vector2d& p) {
     return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x());
   };
-  for (size_t i = 0; i < poly.size(); ++i) {
+  const size_t n = poly.size();
+  double sc = side(poly[0]);
+  for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d& cur = poly[i];
-    const Eigen::Vector2d& nxt = poly[(i + 1) % poly.size()];
-    const double sc = side(cur), sn = side(nxt);
-    if (sc >= 0) out.push_back(cur);
-    if ((sc >= 0) != (sn >= 0)) out.push_back(cur + (nxt - cur) * (sc / (sc - sn)));
+    const Eigen::Vector2d& nxt = poly[i + 1 < n ? i + 1 : 0];
+    const double sn = side(nxt);
+    if (sc >= 0) out->push_back(cur);
+    if ((sc >= 0) != (sn >= 0)) out->push_back(cur + (nxt - cur) * (sc / (sc - sn)));
+    sc = sn;
   }
-  return out;
 }
 }  // namespace
 
@@ -126,18 +128,35 @@ double rayDistance(const Ellipse& e, const Eigen::Vector2d& p) {
 
 std::vector<Eigen::Vector2d> ellipsePolygon(const Ellipse& e, int n) {
   std::vector<Eigen::Vector2d> poly(n);
-  for (int i = 0; i < n; ++i) poly[i] = ellipsePoint(e, 2.0 * kPi * i / n);
+  // The unit circle's points by rotation: one sincos for the step instead of one per vertex.
+  const double cs = std::cos(2.0 * kPi / n), ss = std::sin(2.0 * kPi / n);
+  const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
+  double c = 1.0, s = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double u = e.a * c, v = e.b * s;
+    poly[i] = {e.x + ca * u - sa * v, e.y + sa * u + ca * v};
+    const double next = c * cs - s * ss;
+    s = s * cs + c * ss;
+    c = next;
+  }
   return poly;
 }
 
 double convexIntersectionArea(const std::vector<Eigen::Vector2d>& p,
                               const std::vector<Eigen::Vector2d>& q) {
-  std::vector<Eigen::Vector2d> clipped = p;
+  std::vector<Eigen::Vector2d> clipped = p, next;
+  clipped.reserve(p.size() + q.size());
+  next.reserve(p.size() + q.size());
   const bool ccw = polygonArea(q) > 0;
   for (size_t i = 0; i < q.size() && !clipped.empty(); ++i) {
     const Eigen::Vector2d& a = q[i];
-    const Eigen::Vector2d& b = q[(i + 1) % q.size()];
-    clipped = ccw ? clipByEdge(clipped, a, b) : clipByEdge(clipped, b, a);
+    const Eigen::Vector2d& b = q[i + 1 < q.size() ? i + 1 : 0];
+    if (ccw) {
+      clipByEdge(clipped, a, b, &next);
+    } else {
+      clipByEdge(clipped, b, a, &next);
+    }
+    clipped.swap(next);
   }
   return clipped.size() < 3 ? 0.0 : std::abs(polygonArea(clipped));
 }

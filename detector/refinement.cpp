@@ -21,7 +21,8 @@ double magnitudeAt(const EdgeMap& edges, double x, double y) {
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   const double fx = x - x0, fy = y - y0;
   auto mag = [&](int xx, int yy) {
-    return std::hypot(double(edges.dx.at<short>(yy, xx)), double(edges.dy.at<short>(yy, xx)));
+    const double gx = edges.dx.at<short>(yy, xx), gy = edges.dy.at<short>(yy, xx);
+    return std::sqrt(gx * gx + gy * gy);
   };
   return (1 - fy) * ((1 - fx) * mag(x0, y0) + fx * mag(x0 + 1, y0)) +
          fy * ((1 - fx) * mag(x0, y0 + 1) + fx * mag(x0 + 1, y0 + 1));
@@ -31,7 +32,7 @@ double magnitudeAt(const EdgeMap& edges, double x, double y) {
 
 Eigen::Vector2d subpixelEdge(const EdgeMap& edges, int x, int y) {
   const double gx = edges.dx.at<short>(y, x), gy = edges.dy.at<short>(y, x);
-  const double g = std::hypot(gx, gy);
+  const double g = std::sqrt(gx * gx + gy * gy);
   if (g <= 0) return {double(x), double(y)};
   const double ux = gx / g, uy = gy / g;
   const double m0 = g;

@@ -26,7 +26,11 @@ bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou) {
   const double d = std::hypot(e1.x - e2.x, e1.y - e2.y);
   if (d > std::min(e1.a, e2.a)) return false;
   if (std::max(e1.a, e2.a) > 2.0 * std::min(e1.a, e2.a)) return false;
-  return ellipseIoU(e1, e2, 64) >= iou;
+  // IoU is at most the smaller area over the larger: the polygon clipping only when that passes.
+  const double area1 = e1.a * e1.b, area2 = e2.a * e2.b;
+  if (std::min(area1, area2) < iou * std::max(area1, area2)) return false;
+  // 32 vertices: IoU within about 0.5 %, plenty for telling duplicates apart, 4x cheaper than 64.
+  return ellipseIoU(e1, e2, 32) >= iou;
 }
 
 void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>* candidates) {

@@ -55,12 +55,12 @@ PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polari
     }
     const double px = e.x + e.a * ct * ca - e.b * st * sa;
     const double py = e.y + e.a * ct * sa + e.b * st * ca;
-    const int ix = static_cast<int>(std::lround(px)), iy = static_cast<int>(std::lround(py));
+    const int ix = cvRound(px), iy = cvRound(py);
     if (ix < r || iy < r || ix >= w - r || iy >= h - r) continue;
     ++inside;
     const double nu = ct / e.a, nv = st / e.b;
     const double nx = nu * ca - nv * sa, ny = nu * sa + nv * ca;
-    const double nlen = std::hypot(nx, ny);
+    const double nlen = std::sqrt(nx * nx + ny * ny);
     auto backs = [&](int x, int y) {
       return backsPerimeter(edges, x, y, nx / nlen, ny / nlen, polarity, o.supportCosine);
     };

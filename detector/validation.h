@@ -45,7 +45,8 @@ inline bool backsPerimeter(const EdgeMap& edges, int x, int y, double nx, double
                            Polarity polarity, double cosine) {
   if (!edges.edges.ptr<uchar>(y)[x]) return false;
   const double gx = edges.dx.ptr<short>(y)[x], gy = edges.dy.ptr<short>(y)[x];
-  return static_cast<int>(polarity) * (gx * nx + gy * ny) >= cosine * std::hypot(gx, gy);
+  // sqrt, not hypot: Sobel values of 8-bit images cannot overflow, and this runs per sample.
+  return static_cast<int>(polarity) * (gx * nx + gy * ny) >= cosine * std::sqrt(gx * gx + gy * gy);
 }
 
 struct PerimeterSupport {

@@ -103,7 +103,15 @@ TEST_CASE("SIGINT and SIGTERM at 20 random moments: every MP4 plays, every line 
     run.signal(signal);
     INFO("trial " << trial << ": " << strsignal(signal) << " after " << waitMs << " ms\n"
                   << slurp(kDir / "signal.err"));
-    CHECK(run.wait(15s) == 0);
+    const int code = run.wait(15s);
+    if (code == 128 + signal) {
+      // The signal came before main() could install its handler (a slow start, e.g. under
+      // ASan): nothing may have been written then.
+      CHECK_FALSE(fs::exists(detections));
+      CHECK_FALSE(fs::exists(mp4));
+      continue;
+    }
+    CHECK(code == 0);
     std::vector<nlohmann::json> lines;
     REQUIRE_NOTHROW(lines = test::readJsonLines(detections));
     if (lines.empty()) {
