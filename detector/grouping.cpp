@@ -49,6 +49,19 @@ bool arcInsideTangents(const Arc& tangents, const Arc& other, double tol, double
   return true;
 }
 
+// The unit principal axis of the 2x2 scatter [[sxx, sxy], [sxy, syy]] in closed form (the
+// eigenvector of the larger eigenvalue), without the trigonometry of the half-angle formula; the
+// x axis when the scatter has no direction.
+Eigen::Vector2d principalDirection(double sxx, double sxy, double syy) {
+  const double half = 0.5 * (sxx - syy);
+  const double lambda = 0.5 * (sxx + syy) + std::sqrt(half * half + sxy * sxy);
+  // Two forms of the same eigenvector; the longer one is the well-conditioned one.
+  const Eigen::Vector2d u1(sxy, lambda - sxx), u2(lambda - syy, sxy);
+  const Eigen::Vector2d& u = u1.squaredNorm() > u2.squaredNorm() ? u1 : u2;
+  const double n = u.norm();
+  return n > 1e-12 ? Eigen::Vector2d(u / n) : Eigen::Vector2d(1, 0);
+}
+
 // Where the line {p : cross(d, p) = offset} crosses the (ordered) arc, interpolated between the
 // two pixels it passes, by bisection on the side of the line; false when both ends of the arc lie
 // on one side.
@@ -80,8 +93,7 @@ bool crossArc(const std::vector<cv::Point>& pts, const Arc& arc, const Eigen::Ve
     const Eigen::Vector2d q = Eigen::Vector2d(pts[i].x, pts[i].y) - mean;
     cov += q * q.transpose();
   }
-  const double angle = 0.5 * std::atan2(2.0 * cov(0, 1), cov(0, 0) - cov(1, 1));
-  const Eigen::Vector2d u(std::cos(angle), std::sin(angle));
+  const Eigen::Vector2d u = principalDirection(cov(0, 0), cov(0, 1), cov(1, 1));
   const double denom = d.x() * u.y() - d.y() * u.x();
   if (std::abs(denom) < 0.1) {  // local line nearly parallel to the chord: plain interpolation
     const double t = slo / (slo - shi);
@@ -122,10 +134,8 @@ bool midpointLine(const std::vector<cv::Point>& pts, const Arc& first, const Arc
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   for (const auto& m : *mids) cov += (m - mean) * (m - mean).transpose();
   if (cov.trace() < 1.0) return false;  // midpoints bunched: no direction
-  // Principal direction of a 2x2 symmetric matrix in closed form.
-  const double angle = 0.5 * std::atan2(2.0 * cov(0, 1), cov(0, 0) - cov(1, 1));
   *point = mean;
-  *dir = Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  *dir = principalDirection(cov(0, 0), cov(0, 1), cov(1, 1));
   return true;
 }
 
