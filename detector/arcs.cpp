@@ -53,10 +53,12 @@ namespace {
 // Lists the edge pixels (row-major, as a scan would meet them) and labels each with its gradient
 // quadrant + 1; every other pixel is 0. The scan skips eight empty pixels at a time: edges are
 // a few percent of a frame.
-void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* labels,
+void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* storage, cv::Mat* labels,
                             std::vector<cv::Point>* edgePixels) {
-  labels->create(edges.edges.size(), CV_8UC1);
-  labels->setTo(0);
+  viewInto(storage, edges.edges.size(), CV_8UC1, labels);
+  for (int y = 0; y < labels->rows; ++y) {
+    std::memset(labels->ptr<uchar>(y), 0, labels->cols);  // setTo would allocate for its scalar
+  }
   edgePixels->clear();
   const int w = edges.edges.cols;
   for (int y = 0; y < edges.edges.rows; ++y) {
@@ -186,7 +188,7 @@ void splitAndEmit(const EdgeMap& edges, const ArcOptions& options, int gradQuadr
 void extractArcs(const EdgeMap& edges, const ArcOptions& options, ArcSet* out) {
   out->points.clear();
   out->arcs.clear();
-  labelGradientQuadrants(edges, &out->labels, &out->edgePixels);
+  labelGradientQuadrants(edges, &out->labelStorage, &out->labels, &out->edgePixels);
   cv::Mat& labels = out->labels;
   for (const cv::Point& seed : out->edgePixels) {
     const uchar label = labels.at<uchar>(seed);

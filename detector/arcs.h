@@ -69,7 +69,8 @@ struct ArcSet {
   std::vector<cv::Point> points;
   std::vector<Arc> arcs;
   // Scratch reused between frames.
-  cv::Mat labels;
+  cv::Mat labels;  // a view into labelStorage (see viewInto)
+  cv::Mat labelStorage;
   std::vector<cv::Point> edgePixels;
   std::vector<cv::Point> component;
   std::vector<cv::Point> stack;

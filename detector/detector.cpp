@@ -28,11 +28,19 @@ EllipseDetector::EllipseDetector(const DetectorOptions& options) : options_(opti
 
 Detection EllipseDetector::detect(const cv::Mat& image, DetectMode mode) {
   Detection result;
+  detect(image, mode, &result);
+  return result;
+}
+
+void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* out) {
+  Detection& result = *out;
+  result.ellipses.clear();
+  result.ms = {};
   const auto start = Clock::now();
   arcs_.points.clear();
   arcs_.arcs.clear();
   candidates_.clear();
-  if (image.empty() || image.rows < 8 || image.cols < 8) return result;
+  if (image.empty() || image.rows < 8 || image.cols < 8) return;
   if (static_cast<long long>(image.rows) * image.cols > kMaxDetectPixels) {
     throw std::length_error("frame too large (" + std::to_string(image.cols) + "x" +
                             std::to_string(image.rows) + ", the limit is " +
@@ -57,7 +65,7 @@ Detection EllipseDetector::detect(const cv::Mat& image, DetectMode mode) {
   evaluateCandidates(&result.ms);
 
   t = Clock::now();
-  keepDistinct(options_.selection, &candidates_);
+  keepDistinct(options_.selection, &candidates_, &polygonScratch_);
   if (mode == DetectMode::Ring) {
     const int ring = chooseRing(candidates_, options_.selection);
     if (ring >= 0) result.ellipses.push_back(candidates_[ring]);
@@ -74,7 +82,6 @@ Detection EllipseDetector::detect(const cv::Mat& image, DetectMode mode) {
   }
   result.ms.refine = msSince(t);
   result.ms.total = msSince(start);
-  return result;
 }
 
 bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {

@@ -58,6 +58,9 @@ class EllipseDetector {
   // 8x8 give no ellipse; other channel counts throw cv::Exception, frames above
   // kMaxDetectPixels std::length_error.
   Detection detect(const cv::Mat& image, DetectMode mode);
+  // The same into `out`, whose ellipse list keeps its capacity: after a few frames of a given
+  // size a call allocates nothing (tests/detector/allocation_test.cpp counts).
+  void detect(const cv::Mat& image, DetectMode mode, Detection* out);
 
   // The intermediate results of the last detect(), for drawing and tests.
   const EdgeMap& edges() const { return edges_; }
@@ -80,6 +83,7 @@ class EllipseDetector {
   std::vector<std::pair<int, int>> ranges_;
   std::vector<DetectedEllipse> candidates_;
   std::vector<Eigen::Vector2d> refinePoints_;
+  PolygonScratch polygonScratch_;
 };
 
 }  // namespace dockring

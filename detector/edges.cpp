@@ -1,6 +1,9 @@
 #include "detector/edges.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include <opencv2/imgproc.hpp>
 
@@ -44,20 +47,151 @@ const cv::Mat& toGray8(const cv::Mat& image, cv::Mat* gray, cv::Mat* scratch) {
   return *gray;
 }
 
+// A separable Gaussian of odd size k <= 31 in 8-bit fixed point (weights sum to 256), the
+// borders replicated; a pass along rows into 16 bits, then along columns with rounding.
+void gaussianBlur(const cv::Mat& src, int k, double sigma, cv::Mat* rowPass, cv::Mat* dst) {
+  if (sigma <= 0) sigma = 0.3 * ((k - 1) * 0.5 - 1) + 0.8;  // OpenCV's default for the size
+  const int r = k / 2;
+  int weights[32];
+  double total = 0;
+  double raw[32];
+  for (int i = 0; i < k; ++i)
+    total += raw[i] = std::exp(-0.5 * (i - r) * (i - r) / (sigma * sigma));
+  int sum = 0;
+  for (int i = 0; i < k; ++i)
+    sum += weights[i] = static_cast<int>(std::lround(256 * raw[i] / total));
+  weights[r] += 256 - sum;  // exact unit gain
+  const int w = src.cols, h = src.rows;
+  for (int y = 0; y < h; ++y) {
+    const uchar* in = src.ptr<uchar>(y);
+    uint16_t* out = rowPass->ptr<uint16_t>(y);
+    for (int x = 0; x < w; ++x) {
+      int acc = 0;
+      if (x >= r && x < w - r) {
+        for (int i = 0; i < k; ++i) acc += weights[i] * in[x - r + i];
+      } else {
+        for (int i = 0; i < k; ++i) acc += weights[i] * in[std::clamp(x - r + i, 0, w - 1)];
+      }
+      out[x] = static_cast<uint16_t>(acc);
+    }
+  }
+  for (int y = 0; y < h; ++y) {
+    const uint16_t* rows[32];
+    for (int i = 0; i < k; ++i) rows[i] = rowPass->ptr<uint16_t>(std::clamp(y - r + i, 0, h - 1));
+    uchar* out = dst->ptr<uchar>(y);
+    for (int x = 0; x < w; ++x) {
+      uint32_t acc = 1u << 15;
+      for (int i = 0; i < k; ++i) acc += static_cast<uint32_t>(weights[i]) * rows[i][x];
+      out[x] = static_cast<uchar>(acc >> 16);
+    }
+  }
+}
+
+// Canny's last two steps on given derivatives: a pixel whose squared L2 magnitude exceeds
+// low^2 and is a maximum across the edge (one of four directions) is a candidate; candidates
+// 8-connected to one above high^2 become edges (255).
+void cannyFromDerivatives(const cv::Mat& dx, const cv::Mat& dy, double low, double high,
+                          EdgeMap* out) {
+  const int w = dx.cols, h = dx.rows;
+  // Elements from one magnitude row to the next: the view's storage may be wider than w + 2.
+  const int stride = static_cast<int>(out->magnitude.step1());
+  // The magnitude with a border of zeros, so the suppression needs no bounds checks.
+  // The border rows by memset: setTo would allocate for its scalar.
+  std::memset(out->magnitude.ptr<int>(0), 0, sizeof(int) * (w + 2));
+  std::memset(out->magnitude.ptr<int>(h + 1), 0, sizeof(int) * (w + 2));
+  for (int y = 0; y < h; ++y) {
+    const short* gx = dx.ptr<short>(y);
+    const short* gy = dy.ptr<short>(y);
+    int* m = out->magnitude.ptr<int>(y + 1);
+    m[0] = m[w + 1] = 0;
+    for (int x = 0; x < w; ++x) m[x + 1] = gx[x] * gx[x] + gy[x] * gy[x];
+  }
+  // Squared magnitudes are integers: v > t^2 exactly when v > floor(t^2).
+  const int lowSq = static_cast<int>(std::min(std::floor(low * low), 2147483647.0));
+  const int highSq = static_cast<int>(std::min(std::floor(high * high), 2147483647.0));
+  // Marks: 0 no edge, 1 candidate, 2 edge. Written into out->edges, made 0/255 at the end.
+  std::vector<int>& stack = out->stack;
+  stack.clear();
+  // tan(22.5 deg) in 15-bit fixed point: |dy| < t|dx| is "horizontal gradient".
+  constexpr int kTan22 = 13573;  // round(0.41421356 * 32768)
+  for (int y = 0; y < h; ++y) {
+    const short* gx = dx.ptr<short>(y);
+    const short* gy = dy.ptr<short>(y);
+    const int* m = out->magnitude.ptr<int>(y + 1) + 1;
+    uchar* mark = out->edges.ptr<uchar>(y);
+    for (int x = 0; x < w; ++x) {
+      const int v = m[x];
+      mark[x] = 0;
+      if (v <= lowSq) continue;
+      const int ax = std::abs(gx[x]), ay = std::abs(gy[x]);
+      int before, after;  // the two neighbours across the edge
+      if ((ay << 15) < kTan22 * ax) {
+        before = m[x - 1], after = m[x + 1];
+      } else if ((ax << 15) < kTan22 * ay) {
+        before = m[x - stride], after = m[x + stride];
+      } else if ((gx[x] > 0) == (gy[x] > 0)) {
+        before = m[x - stride - 1], after = m[x + stride + 1];
+      } else {
+        before = m[x - stride + 1], after = m[x + stride - 1];
+      }
+      // Strict on one side only: a plateau two pixels wide keeps one of them.
+      if (!(v > before && v >= after)) continue;
+      if (v > highSq) {
+        mark[x] = 2;
+        stack.push_back(y * w + x);
+      } else {
+        mark[x] = 1;
+      }
+    }
+  }
+  cv::Mat& marks = out->edges;
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    const int x = i % w, y = i / w;
+    for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
+      uchar* row = marks.ptr<uchar>(ny);
+      for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
+        if (row[nx] != 1) continue;
+        row[nx] = 2;
+        stack.push_back(ny * w + nx);
+      }
+    }
+  }
+  for (int y = 0; y < h; ++y) {
+    uchar* row = marks.ptr<uchar>(y);
+    for (int x = 0; x < w; ++x) row[x] = row[x] == 2 ? 255 : 0;
+  }
+}
+
 }  // namespace
 
+void viewInto(cv::Mat* storage, cv::Size size, int type, cv::Mat* view) {
+  if (storage->type() != type || storage->rows < size.height || storage->cols < size.width) {
+    storage->create(std::max(storage->rows, size.height), std::max(storage->cols, size.width),
+                    type);
+  }
+  *view = (*storage)(cv::Rect(0, 0, size.width, size.height));
+}
+
 void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out) {
+  const cv::Size size = image.size();
+  viewInto(&out->storage[0], size, CV_8UC1, &out->gray);
+  viewInto(&out->storage[1], size, CV_16SC1, &out->dx);
+  viewInto(&out->storage[2], size, CV_16SC1, &out->dy);
+  viewInto(&out->storage[3], size, CV_8UC1, &out->edges);
+  viewInto(&out->storage[4], size, CV_16UC1, &out->rowBlur);
+  viewInto(&out->storage[5], {size.width + 2, size.height + 2}, CV_32SC1, &out->magnitude);
   const cv::Mat& gray = toGray8(image, &out->gray, &out->converted);
   if (options.blurKernel > 0) {
     // Blurred straight into out->gray: an 8-bit gray input is read in place, not copied.
-    cv::GaussianBlur(gray, out->gray, cv::Size(options.blurKernel, options.blurKernel),
-                     options.blurSigma, options.blurSigma, cv::BORDER_REPLICATE);
+    gaussianBlur(gray, options.blurKernel, options.blurSigma, &out->rowBlur, &out->gray);
   } else if (&gray != &out->gray) {
     gray.copyTo(out->gray);
   }
   // Both 3x3 Sobel derivatives in one pass (the same values as two cv::Sobel calls).
   cv::spatialGradient(out->gray, out->dx, out->dy, 3, cv::BORDER_REPLICATE);
-  cv::Canny(out->dx, out->dy, out->edges, options.cannyLow, options.cannyHigh, true);
+  cannyFromDerivatives(out->dx, out->dy, options.cannyLow, options.cannyHigh, out);
 }
 
 }  // namespace dockring

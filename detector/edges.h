@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -11,7 +12,8 @@ struct EdgeOptions {
   // Gaussian pre-smoothing kernel size (odd, >= 3), or 0 for none. Suppresses sensor noise and
   // JPEG blocking that would otherwise break arcs into short pieces.
   int blurKernel = 3;
-  // Gaussian sigma of the pre-smoothing; 0 lets OpenCV derive it from the kernel size.
+  // Gaussian sigma of the pre-smoothing; 0 derives it from the kernel size as OpenCV does,
+  // 0.3 * ((k - 1) / 2 - 1) + 0.8.
   double blurSigma = 0.8;
   // Canny hysteresis thresholds on the L2 magnitude of the 3x3 Sobel derivatives
   // (a step of 1 grey level gives magnitude 4).
@@ -29,11 +31,23 @@ struct EdgeMap {
   cv::Mat dy;         // CV_16SC1 Sobel d/dy
   cv::Mat edges;      // CV_8UC1, 255 on edge pixels
   cv::Mat converted;  // scratch: the input at 8 bits when it came deeper
+  cv::Mat rowBlur;    // scratch: CV_16UC1 horizontal pass of the blur
+  cv::Mat magnitude;  // scratch: CV_32SC1 squared gradient magnitude, one pixel of zeros around
+  std::vector<int> stack;  // scratch: hysteresis
+  // The allocations behind gray, dx, dy, edges, rowBlur and magnitude, which are views into
+  // them: they only grow, so search windows of varying size reuse them.
+  cv::Mat storage[6];
 };
+
+// Makes `*view` a `size` x `type` view into `*storage`, growing the storage only when it is
+// too small or of another type.
+void viewInto(cv::Mat* storage, cv::Size size, int type, cv::Mat* view);
 
 // Converts `image` (gray, BGR or BGRA of any depth: 16-bit by its high byte, signed and float
 // stretched from their minimum to maximum) to 8-bit gray, smooths it, computes Sobel derivatives
-// and Canny edges from exactly those derivatives, all into `out`.
+// and Canny edges (non-maximum suppression and hysteresis on the L2 magnitude) from exactly
+// those derivatives, all into `out`. The blur and Canny are our own, so that a frame of a size
+// seen before allocates nothing.
 void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out);
 
 }  // namespace dockring

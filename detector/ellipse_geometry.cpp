@@ -126,27 +126,36 @@ double rayDistance(const Ellipse& e, const Eigen::Vector2d& p) {
   return EllipseFrame(e).rayDistance(p.x(), p.y());
 }
 
-std::vector<Eigen::Vector2d> ellipsePolygon(const Ellipse& e, int n) {
-  std::vector<Eigen::Vector2d> poly(n);
+void ellipsePolygon(const Ellipse& e, int n, std::vector<Eigen::Vector2d>* out) {
+  out->resize(n);
   // The unit circle's points by rotation: one sincos for the step instead of one per vertex.
   const double cs = std::cos(2.0 * kPi / n), ss = std::sin(2.0 * kPi / n);
   const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
   double c = 1.0, s = 0.0;
   for (int i = 0; i < n; ++i) {
     const double u = e.a * c, v = e.b * s;
-    poly[i] = {e.x + ca * u - sa * v, e.y + sa * u + ca * v};
+    (*out)[i] = {e.x + ca * u - sa * v, e.y + sa * u + ca * v};
     const double next = c * cs - s * ss;
     s = s * cs + c * ss;
     c = next;
   }
+}
+
+std::vector<Eigen::Vector2d> ellipsePolygon(const Ellipse& e, int n) {
+  std::vector<Eigen::Vector2d> poly;
+  ellipsePolygon(e, n, &poly);
   return poly;
 }
 
 double convexIntersectionArea(const std::vector<Eigen::Vector2d>& p,
-                              const std::vector<Eigen::Vector2d>& q) {
-  std::vector<Eigen::Vector2d> clipped = p, next;
+                              const std::vector<Eigen::Vector2d>& q, PolygonScratch* scratch) {
+  PolygonScratch local;
+  PolygonScratch& s = scratch ? *scratch : local;
+  std::vector<Eigen::Vector2d>& clipped = s.clipped;
+  std::vector<Eigen::Vector2d>& next = s.next;
   clipped.reserve(p.size() + q.size());
   next.reserve(p.size() + q.size());
+  clipped.assign(p.begin(), p.end());
   const bool ccw = polygonArea(q) > 0;
   for (size_t i = 0; i < q.size() && !clipped.empty(); ++i) {
     const Eigen::Vector2d& a = q[i];
@@ -161,17 +170,21 @@ double convexIntersectionArea(const std::vector<Eigen::Vector2d>& p,
   return clipped.size() < 3 ? 0.0 : std::abs(polygonArea(clipped));
 }
 
-double ellipseIoU(const Ellipse& e1, const Ellipse& e2, int vertices) {
+double ellipseIoU(const Ellipse& e1, const Ellipse& e2, int vertices, PolygonScratch* scratch) {
   const double area1 = kPi * e1.a * e1.b, area2 = kPi * e2.a * e2.b;
   if (!(area1 > 0) || !(area2 > 0)) return 0.0;
   // Quick reject: centres further apart than the sum of the major semi-axes.
   if (std::hypot(e1.x - e2.x, e1.y - e2.y) >= std::max(e1.a, e1.b) + std::max(e2.a, e2.b)) {
     return 0.0;
   }
-  const auto p1 = ellipsePolygon(e1, vertices), p2 = ellipsePolygon(e2, vertices);
+  PolygonScratch local;
+  PolygonScratch& s = scratch ? *scratch : local;
+  ellipsePolygon(e1, vertices, &s.p);
+  ellipsePolygon(e2, vertices, &s.q);
   // Inscribed polygons lose the same fraction of area; undo it to first order.
   const double shrink = std::sin(2.0 * kPi / vertices) * vertices / (2.0 * kPi);
-  const double inter = std::min(convexIntersectionArea(p1, p2) / shrink, std::min(area1, area2));
+  const double inter =
+      std::min(convexIntersectionArea(s.p, s.q, &s) / shrink, std::min(area1, area2));
   return inter / (area1 + area2 - inter);
 }
 

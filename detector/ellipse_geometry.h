@@ -58,16 +58,26 @@ struct EllipseFrame {
   double x, y, a, b, ca, sa;  // centre, semi-axes, cos and sin of the angle
 };
 
-// Convex polygon of n vertices inscribed in the ellipse, counter-clockwise in a y-up frame.
+// Convex polygon of n vertices inscribed in the ellipse, counter-clockwise in a y-up frame,
+// into `out` (its capacity reused).
+void ellipsePolygon(const Ellipse& e, int n, std::vector<Eigen::Vector2d>* out);
 std::vector<Eigen::Vector2d> ellipsePolygon(const Ellipse& e, int n);
+
+// Buffers for the polygon clipping, kept by a caller that computes many IoUs.
+struct PolygonScratch {
+  std::vector<Eigen::Vector2d> p, q, clipped, next;
+};
 
 // Area of the intersection of two convex polygons (Sutherland-Hodgman clipping, then shoelace).
 double convexIntersectionArea(const std::vector<Eigen::Vector2d>& p,
-                              const std::vector<Eigen::Vector2d>& q);
+                              const std::vector<Eigen::Vector2d>& q,
+                              PolygonScratch* scratch = nullptr);
 
 // Intersection over union of the two ellipse regions. Each ellipse is replaced by an inscribed
 // polygon of `vertices` vertices whose area is rescaled to the exact one, so the relative error
 // is about (2 pi / vertices)^2 / 6: below 1e-5 at the default, enough to decide IoU >= 0.8.
-double ellipseIoU(const Ellipse& e1, const Ellipse& e2, int vertices = 1024);
+// With `scratch`, a call on polygons no larger than before allocates nothing.
+double ellipseIoU(const Ellipse& e1, const Ellipse& e2, int vertices = 1024,
+                  PolygonScratch* scratch = nullptr);
 
 }  // namespace dockring

@@ -220,9 +220,16 @@ void findTriplets(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch*
   for (int i = 0; i < static_cast<int>(arcs.arcs.size()); ++i) {
     s->byQuadrant[static_cast<int>(arcs.arcs[i].quadrant)].push_back(i);
   }
+  // Longest first, ties in index order; std::sort, as stable_sort would allocate each frame.
   for (auto& list : s->byQuadrant) {
-    std::stable_sort(list.begin(), list.end(),
-                     [&](int i, int j) { return arcs.arcs[i].size() > arcs.arcs[j].size(); });
+    std::sort(list.begin(), list.end(), [&](int i, int j) {
+      const int si = arcs.arcs[i].size(), sj = arcs.arcs[j].size();
+      return si != sj ? si > sj : i < j;
+    });
+  }
+  s->rank.resize(arcs.arcs.size());
+  for (const auto& list : s->byQuadrant) {
+    for (int k = 0; k < static_cast<int>(list.size()); ++k) s->rank[list[k]] = k;
   }
   collectPairs(arcs, o, s);
   // A triplet (q, q+1, q+2) joins a pair of pairs[q] and one of pairs[q+1] on their shared arc.
@@ -230,8 +237,11 @@ void findTriplets(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch*
   for (auto& list : s->sorted) list.clear();
   for (int q = 0; q < 4; ++q) {
     s->sorted[q] = s->pairs[q];
-    std::stable_sort(s->sorted[q].begin(), s->sorted[q].end(),
-                     [](const ArcPair& x, const ArcPair& y) { return x.first < y.first; });
+    // By first arc, then in the order the pairs were made (the second arc's rank).
+    const std::vector<int>& rank = s->rank;
+    std::sort(s->sorted[q].begin(), s->sorted[q].end(), [&](const ArcPair& x, const ArcPair& y) {
+      return x.first != y.first ? x.first < y.first : rank[x.second] < rank[y.second];
+    });
   }
   for (int q = 0; q < 4; ++q) {
     const std::vector<ArcPair>& next = s->sorted[(q + 1) % 4];

@@ -71,6 +71,7 @@ struct GroupingScratch {
   std::vector<ArcPair> pairs[4];   // pairs[q]: first of quarter q, longest arcs first
   std::vector<ArcPair> sorted[4];  // the same, ordered by first arc
   std::vector<Eigen::Vector2d> midpoints;
+  std::vector<int> rank;  // rank[i]: arc i's place in its byQuadrant list
 };
 
 // All triplets of `arcs` whose arcs share a polarity, passing the pair constraints and the

@@ -22,7 +22,7 @@ std::string SelectionOptions::Check() const {
   return "";
 }
 
-bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou) {
+bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou, PolygonScratch* scratch) {
   const double d = std::hypot(e1.x - e2.x, e1.y - e2.y);
   if (d > std::min(e1.a, e2.a)) return false;
   if (std::max(e1.a, e2.a) > 2.0 * std::min(e1.a, e2.a)) return false;
@@ -30,19 +30,25 @@ bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou) {
   const double area1 = e1.a * e1.b, area2 = e2.a * e2.b;
   if (std::min(area1, area2) < iou * std::max(area1, area2)) return false;
   // 32 vertices: IoU within about 0.5 %, plenty for telling duplicates apart, 4x cheaper than 64.
-  return ellipseIoU(e1, e2, 32) >= iou;
+  return ellipseIoU(e1, e2, 32, scratch) >= iou;
 }
 
-void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>* candidates) {
+void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>* candidates,
+                  PolygonScratch* scratch) {
   auto& c = *candidates;
-  std::stable_sort(c.begin(), c.end(), [](const DetectedEllipse& x, const DetectedEllipse& y) {
-    return x.quality > y.quality;
+  // Best first; equal qualities ordered by position so the order is the same on every run
+  // (std::sort, as stable_sort would allocate each frame).
+  std::sort(c.begin(), c.end(), [](const DetectedEllipse& x, const DetectedEllipse& y) {
+    if (x.quality != y.quality) return x.quality > y.quality;
+    if (x.ellipse.x != y.ellipse.x) return x.ellipse.x < y.ellipse.x;
+    if (x.ellipse.y != y.ellipse.y) return x.ellipse.y < y.ellipse.y;
+    return x.ellipse.a < y.ellipse.a;
   });
   size_t kept = 0;
   for (size_t i = 0; i < c.size() && static_cast<int>(kept) < options.maxEllipses; ++i) {
     bool duplicate = false;
     for (size_t k = 0; k < kept && !duplicate; ++k) {
-      duplicate = sameEllipse(c[k].ellipse, c[i].ellipse, options.sameEllipseIoU);
+      duplicate = sameEllipse(c[k].ellipse, c[i].ellipse, options.sameEllipseIoU, scratch);
     }
     if (!duplicate) c[kept++] = c[i];
   }

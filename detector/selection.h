@@ -44,11 +44,13 @@ inline double candidateQuality(double arcScore, double support, double tightSupp
 }
 
 // True when the two ellipses overlap by at least `iou` (a quick centre test first).
-bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou);
+bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou,
+                 PolygonScratch* scratch = nullptr);
 
 // Sorts by quality, best first, and drops every candidate that is the same ellipse as a better
 // one; at most maxEllipses remain.
-void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>* candidates);
+void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>* candidates,
+                  PolygonScratch* scratch = nullptr);
 
 // Index of the docking ring among distinct candidates, or -1: dark inside, support at least
 // minSupportRing; of those within ringQualityMargin of the best quality, the largest.

@@ -65,15 +65,23 @@ std::optional<cv::Rect> RingTracker::predictWindow(const Ellipse& p, cv::Size fr
 }
 
 Detection RingTracker::track(const cv::Mat& frame) {
+  Detection result;
+  track(frame, &result);
+  return result;
+}
+
+void RingTracker::track(const cv::Mat& frame, Detection* out) {
+  Detection& result = *out;
   const std::optional<Ellipse> predicted = predictRing();
   const bool refresh = ++sinceFullSearch_ >= options_.fullSearchEvery;
   const std::optional<cv::Rect> window =
       predicted && !refresh ? predictWindow(*predicted, frame.size()) : std::nullopt;
   window_ = window.value_or(cv::Rect());
   fromWindow_ = false;
-  Detection result;
+  result.ellipses.clear();
+  result.ms = {};
   if (window) {
-    result = detector_.detect(frame(*window), DetectMode::Ring);
+    detector_.detect(frame(*window), DetectMode::Ring, &result);
     for (auto& e : result.ellipses) {
       e.ellipse.x += window->x;
       e.ellipse.y += window->y;
@@ -87,7 +95,7 @@ Detection RingTracker::track(const cv::Mat& frame) {
   if (!fromWindow_) {
     sinceFullSearch_ = 0;
     const StageTimes spent = result.ms;
-    result = detector_.detect(frame, DetectMode::Ring);
+    detector_.detect(frame, DetectMode::Ring, &result);
     result.ms.edges += spent.edges;
     result.ms.arcs += spent.arcs;
     result.ms.grouping += spent.grouping;
@@ -103,7 +111,6 @@ Detection RingTracker::track(const cv::Mat& frame) {
   } else {
     beforeLast_.reset();
   }
-  return result;
 }
 
 }  // namespace dockring

@@ -35,6 +35,8 @@ class RingTracker {
   // The ring of this frame, in full-frame coordinates. Times add up both searches when the
   // window search failed and the full frame was searched too.
   Detection track(const cv::Mat& frame);
+  // The same into `out`, reusing its ellipse list: no allocation per frame after warm-up.
+  void track(const cv::Mat& frame, Detection* out);
 
   // Forgets the past (a cut in the video, a new source).
   void reset();

@@ -17,3 +17,12 @@ target_include_directories(detector_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(detector_tests PRIVATE
   DOCKRING_DEFAULT_DATASETS="${DOCKRING_DATASETS_DIR}")
 catch_discover_tests(detector_tests)
+
+# Counts every heap allocation by defining malloc and its kin: its own executable, and not under
+# the sanitizers, which bring their own allocators.
+if(NOT DOCKRING_SANITIZE)
+  add_executable(allocation_tests ../catch_main.cpp allocation_test.cpp)
+  target_link_libraries(allocation_tests PRIVATE dockring_detector Catch2::Catch2)
+  target_include_directories(allocation_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  catch_discover_tests(allocation_tests)
+endif()

@@ -50,3 +50,54 @@ TEST_CASE("EdgeOptions::Check rejects bad values by name") {
   o.cannyHigh = o.cannyLow - 1;
   CHECK(o.Check().find("canny_high") != std::string::npos);
 }
+
+TEST_CASE("the edges agree with OpenCV's Canny on the same derivatives") {
+  // A ring scene with noise: our suppression and hysteresis against cv::Canny's.
+  cv::Mat img = dockring::test::ellipseImage({320, 240}, {150, 110, 70, 45, 0.4}, 50, 190);
+  cv::Mat noise(img.size(), CV_8SC1);
+  cv::randn(noise, 0, 6);
+  cv::add(img, noise, img, cv::noArray(), CV_8U);
+  dockring::EdgeMap map;
+  dockring::detectEdges(img, {}, &map);
+  cv::Mat reference;
+  cv::Canny(map.dx, map.dy, reference, 60, 150, true);
+  const int ours = cv::countNonZero(map.edges), theirs = cv::countNonZero(reference);
+  const int both = cv::countNonZero(map.edges & reference);
+  CHECK(theirs > 300);
+  CHECK(both >= 0.97 * theirs);
+  CHECK(both >= 0.97 * ours);
+}
+
+TEST_CASE("the blur is OpenCV's Gaussian within one grey level") {
+  cv::Mat img(120, 160, CV_8UC1);
+  cv::randu(img, 0, 256);
+  for (const int k : {3, 5, 7}) {
+    dockring::EdgeOptions o;
+    o.blurKernel = k;
+    o.blurSigma = 0.8 * k / 3;
+    dockring::EdgeMap map;
+    dockring::detectEdges(img, o, &map);
+    cv::Mat reference;
+    cv::GaussianBlur(img, reference, {k, k}, o.blurSigma, o.blurSigma, cv::BORDER_REPLICATE);
+    cv::Mat diff;
+    cv::absdiff(map.gray, reference, diff);
+    double worst = 0;
+    cv::minMaxLoc(diff, nullptr, &worst);
+    INFO("kernel " << k);
+    CHECK(worst <= 1);
+  }
+}
+
+TEST_CASE("a frame of a size seen before reuses every edge buffer") {
+  const cv::Mat img = dockring::test::ellipseImage({320, 240}, {160, 120, 60, 40, 0.3}, 40, 200);
+  dockring::EdgeMap map;
+  dockring::detectEdges(img, {}, &map);
+  const void* buffers[] = {map.gray.data,  map.dx.data,      map.dy.data,
+                           map.edges.data, map.rowBlur.data, map.magnitude.data};
+  const size_t stackCapacity = map.stack.capacity();
+  dockring::detectEdges(img, {}, &map);
+  const void* again[] = {map.gray.data,  map.dx.data,      map.dy.data,
+                         map.edges.data, map.rowBlur.data, map.magnitude.data};
+  for (int i = 0; i < 6; ++i) CHECK(buffers[i] == again[i]);
+  CHECK(map.stack.capacity() == stackCapacity);
+}
