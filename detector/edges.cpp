@@ -47,9 +47,18 @@ const cv::Mat& toGray8(const cv::Mat& image, cv::Mat* gray, cv::Mat* scratch) {
   return *gray;
 }
 
+// The two per-pixel passes are built for AVX2 as well as the baseline, picked at run time
+// (GCC's function multi-versioning), as OpenCV's own kernels are.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define DOCKRING_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define DOCKRING_VECTOR_CLONES
+#endif
+
 // A separable Gaussian of odd size k <= 31 in 8-bit fixed point (weights sum to 256), the
 // borders replicated; a pass along rows into 16 bits, then along columns with rounding.
-void gaussianBlur(const cv::Mat& src, int k, double sigma, cv::Mat* rowPass, cv::Mat* dst) {
+DOCKRING_VECTOR_CLONES void gaussianBlur(const cv::Mat& src, int k, double sigma, cv::Mat* rowPass,
+                                         cv::Mat* columnSum, cv::Mat* dst) {
   if (sigma <= 0) sigma = 0.3 * ((k - 1) * 0.5 - 1) + 0.8;  // OpenCV's default for the size
   const int r = k / 2;
   int weights[32];
@@ -62,36 +71,41 @@ void gaussianBlur(const cv::Mat& src, int k, double sigma, cv::Mat* rowPass, cv:
     sum += weights[i] = static_cast<int>(std::lround(256 * raw[i] / total));
   weights[r] += 256 - sum;  // exact unit gain
   const int w = src.cols, h = src.rows;
+  // Tap by tap over whole rows, so each inner loop is a plain vectorisable multiply-add.
   for (int y = 0; y < h; ++y) {
     const uchar* in = src.ptr<uchar>(y);
     uint16_t* out = rowPass->ptr<uint16_t>(y);
-    for (int x = 0; x < w; ++x) {
+    for (int x = 0; x < w; ++x) out[x] = 0;
+    for (int i = 0; i < k; ++i) {
+      const uint16_t wi = static_cast<uint16_t>(weights[i]);
+      const uchar* tap = in + i - r;
+      for (int x = r; x < w - r; ++x) out[x] = static_cast<uint16_t>(out[x] + wi * tap[x]);
+    }
+    for (int x = 0; x < w; x = (x == r - 1 && w - r > r) ? w - r : x + 1) {
+      if (x >= r && x < w - r) continue;  // the border columns only, replicated
       int acc = 0;
-      if (x >= r && x < w - r) {
-        for (int i = 0; i < k; ++i) acc += weights[i] * in[x - r + i];
-      } else {
-        for (int i = 0; i < k; ++i) acc += weights[i] * in[std::clamp(x - r + i, 0, w - 1)];
-      }
+      for (int i = 0; i < k; ++i) acc += weights[i] * in[std::clamp(x - r + i, 0, w - 1)];
       out[x] = static_cast<uint16_t>(acc);
     }
   }
+  uint32_t* acc = columnSum->ptr<uint32_t>(0);
   for (int y = 0; y < h; ++y) {
-    const uint16_t* rows[32];
-    for (int i = 0; i < k; ++i) rows[i] = rowPass->ptr<uint16_t>(std::clamp(y - r + i, 0, h - 1));
-    uchar* out = dst->ptr<uchar>(y);
-    for (int x = 0; x < w; ++x) {
-      uint32_t acc = 1u << 15;
-      for (int i = 0; i < k; ++i) acc += static_cast<uint32_t>(weights[i]) * rows[i][x];
-      out[x] = static_cast<uchar>(acc >> 16);
+    for (int x = 0; x < w; ++x) acc[x] = 1u << 15;
+    for (int i = 0; i < k; ++i) {
+      const uint32_t wi = static_cast<uint32_t>(weights[i]);
+      const uint16_t* tap = rowPass->ptr<uint16_t>(std::clamp(y - r + i, 0, h - 1));
+      for (int x = 0; x < w; ++x) acc[x] += wi * tap[x];
     }
+    uchar* out = dst->ptr<uchar>(y);
+    for (int x = 0; x < w; ++x) out[x] = static_cast<uchar>(acc[x] >> 16);
   }
 }
 
 // Canny's last two steps on given derivatives: a pixel whose squared L2 magnitude exceeds
 // low^2 and is a maximum across the edge (one of four directions) is a candidate; candidates
 // 8-connected to one above high^2 become edges (255).
-void cannyFromDerivatives(const cv::Mat& dx, const cv::Mat& dy, double low, double high,
-                          EdgeMap* out) {
+DOCKRING_VECTOR_CLONES void cannyFromDerivatives(const cv::Mat& dx, const cv::Mat& dy, double low,
+                                                 double high, EdgeMap* out) {
   const int w = dx.cols, h = dx.rows;
   // Elements from one magnitude row to the next: the view's storage may be wider than w + 2.
   const int stride = static_cast<int>(out->magnitude.step1());
@@ -119,9 +133,18 @@ void cannyFromDerivatives(const cv::Mat& dx, const cv::Mat& dy, double low, doub
     const short* gy = dy.ptr<short>(y);
     const int* m = out->magnitude.ptr<int>(y + 1) + 1;
     uchar* mark = out->edges.ptr<uchar>(y);
+    std::memset(mark, 0, w);
     for (int x = 0; x < w; ++x) {
+      // Most of a frame is below the low threshold: skip eight such pixels at a time.
+      if ((x & 7) == 0 && x + 8 <= w) {
+        bool any = false;
+        for (int k = 0; k < 8; ++k) any |= m[x + k] > lowSq;
+        if (!any) {
+          x += 7;
+          continue;
+        }
+      }
       const int v = m[x];
-      mark[x] = 0;
       if (v <= lowSq) continue;
       const int ax = std::abs(gx[x]), ay = std::abs(gy[x]);
       int before, after;  // the two neighbours across the edge
@@ -182,10 +205,12 @@ void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out)
   viewInto(&out->storage[3], size, CV_8UC1, &out->edges);
   viewInto(&out->storage[4], size, CV_16UC1, &out->rowBlur);
   viewInto(&out->storage[5], {size.width + 2, size.height + 2}, CV_32SC1, &out->magnitude);
+  viewInto(&out->storage[6], {size.width, 1}, CV_32SC1, &out->columnSum);
   const cv::Mat& gray = toGray8(image, &out->gray, &out->converted);
   if (options.blurKernel > 0) {
     // Blurred straight into out->gray: an 8-bit gray input is read in place, not copied.
-    gaussianBlur(gray, options.blurKernel, options.blurSigma, &out->rowBlur, &out->gray);
+    gaussianBlur(gray, options.blurKernel, options.blurSigma, &out->rowBlur, &out->columnSum,
+                 &out->gray);
   } else if (&gray != &out->gray) {
     gray.copyTo(out->gray);
   }

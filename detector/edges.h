@@ -33,10 +33,11 @@ struct EdgeMap {
   cv::Mat converted;  // scratch: the input at 8 bits when it came deeper
   cv::Mat rowBlur;    // scratch: CV_16UC1 horizontal pass of the blur
   cv::Mat magnitude;  // scratch: CV_32SC1 squared gradient magnitude, one pixel of zeros around
+  cv::Mat columnSum;  // scratch: CV_32SC1, one row of the blur's vertical pass
   std::vector<int> stack;  // scratch: hysteresis
-  // The allocations behind gray, dx, dy, edges, rowBlur and magnitude, which are views into
-  // them: they only grow, so search windows of varying size reuse them.
-  cv::Mat storage[6];
+  // The allocations behind gray, dx, dy, edges, rowBlur, magnitude and columnSum, which are
+  // views into them: they only grow, so search windows of varying size reuse them.
+  cv::Mat storage[7];
 };
 
 // Makes `*view` a `size` x `type` view into `*storage`, growing the storage only when it is
