@@ -12,6 +12,7 @@ std::string TrackingOptions::Check() const {
   if (!(maxRoiShare > 0 && maxRoiShare <= 1)) return "tracking.max_roi_share must be in (0, 1]";
   if (!(maxSizeChange > 1)) return "tracking.max_size_change must be > 1";
   if (fullSearchEvery < 1) return "tracking.full_search_every must be >= 1";
+  if (coastFrames < 0) return "tracking.coast_frames must be >= 0";
   return "";
 }
 
@@ -24,19 +25,21 @@ RingTracker::RingTracker(const DetectorOptions& detector, const TrackingOptions&
 void RingTracker::reset() {
   last_.reset();
   beforeLast_.reset();
+  missed_ = 0;
   sinceFullSearch_ = 0;
 }
 
 std::optional<Ellipse> RingTracker::predictRing() const {
   // Only a confirmed track is followed: two rings in a row of about one size and place. A single
-  // wrong answer (a marker inside the hatch) then cannot steer the next search.
-  if (!last_ || !beforeLast_) return std::nullopt;
+  // wrong answer (a marker inside the hatch) then cannot steer the next search. A confirmed
+  // track that misses is still looked for where it was, for a few frames.
+  if (!last_ || !beforeLast_ || missed_ > options_.coastFrames) return std::nullopt;
   if (std::abs(std::log(last_->a / beforeLast_->a)) > std::log(options_.maxSizeChange) ||
       std::hypot(last_->x - beforeLast_->x, last_->y - beforeLast_->y) > last_->a) {
     return std::nullopt;
   }
   Ellipse p = *last_;
-  {
+  if (missed_ == 0) {
     // Constant velocity and constant scale rate, the growth clamped against outliers.
     p.x += last_->x - beforeLast_->x;
     p.y += last_->y - beforeLast_->y;
@@ -51,8 +54,10 @@ std::optional<cv::Rect> RingTracker::predictWindow(const Ellipse& p, cv::Size fr
   // Half extents of the ellipse's bounding box.
   const double ca = std::cos(p.angleRad), sa = std::sin(p.angleRad);
   const double hx = std::hypot(p.a * ca, p.b * sa), hy = std::hypot(p.a * sa, p.b * ca);
-  const double halfW = std::max(options_.roiScale * hx, options_.minRoiSide / 2.0);
-  const double halfH = std::max(options_.roiScale * hy, options_.minRoiSide / 2.0);
+  // A coasting prediction is less sure each frame: a wider window.
+  const double scale = options_.roiScale * (1.0 + 0.25 * missed_);
+  const double halfW = std::max(scale * hx, options_.minRoiSide / 2.0);
+  const double halfH = std::max(scale * hy, options_.minRoiSide / 2.0);
   const cv::Rect window = cv::Rect(cv::Point(static_cast<int>(std::floor(p.x - halfW)),
                                              static_cast<int>(std::floor(p.y - halfH))),
                                    cv::Point(static_cast<int>(std::ceil(p.x + halfW)),
@@ -104,12 +109,14 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
     result.ms.refine += spent.refine;
     result.ms.total += spent.total;
   }
-  beforeLast_ = last_;
-  last_.reset();
   if (!result.ellipses.empty()) {
+    // Found in the window of a coasting track: the track goes on. Found by the full search
+    // after misses: a new track, to be confirmed by the next frame.
+    beforeLast_ = missed_ == 0 || fromWindow_ ? last_ : std::nullopt;
     last_ = result.ellipses.front().ellipse;
+    missed_ = 0;
   } else {
-    beforeLast_.reset();
+    ++missed_;
   }
 }
 

@@ -1,6 +1,6 @@
 // Ring mode over a video: search first around where the ring is predicted (the last two rings,
-// when they agree, extrapolated at constant velocity and scale rate), and the full frame only
-// when it is not there.
+// when they agree, extrapolated at constant velocity and scale rate; else the last ring where
+// it was, for a few frames after a miss), and the full frame only when it is not there.
 #pragma once
 
 #include <optional>
@@ -14,7 +14,7 @@ namespace dockring {
 
 struct TrackingOptions {
   // The search window is the predicted ring's bounding box scaled by this about its centre.
-  double roiScale = 1.6;
+  double roiScale = 1.3;
   // Windows are at least this many pixels on each side (small rings move fast in the image).
   int minRoiSide = 96;
   // A window covering more than this share of the frame is not worth it: search the full frame.
@@ -23,7 +23,10 @@ struct TrackingOptions {
   double maxSizeChange = 1.4;
   // Every this many frames the full frame is searched anyway: a track that locked onto a smaller
   // ellipse (a marker in the hatch) is corrected within that many frames.
-  int fullSearchEvery = 4;
+  int fullSearchEvery = 15;
+  // After the ring was missed, its last place is still searched first for this many frames
+  // (blur, a glint), the window growing by a quarter each frame.
+  int coastFrames = 3;
 
   std::string Check() const;
 };
@@ -56,7 +59,9 @@ class RingTracker {
 
   EllipseDetector detector_;
   TrackingOptions options_;
-  std::optional<Ellipse> last_, beforeLast_;
+  std::optional<Ellipse> last_,
+      beforeLast_;  // the last ring found, and the one in the frame before
+  int missed_ = 0;  // frames since last_
   cv::Rect window_;
   bool fromWindow_ = false;
   int sinceFullSearch_ = 0;

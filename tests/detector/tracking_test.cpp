@@ -52,6 +52,35 @@ TEST_CASE("the tracker searches the predicted window and falls back when the rin
   REQUIRE(d.ellipses.size() == 1);
 }
 
+TEST_CASE("a confirmed track coasts over a few missed frames, then gives up") {
+  dockring::TrackingOptions o;
+  o.coastFrames = 2;
+  dockring::RingTracker tracker({}, o);
+  const Ellipse ring{300, 220, 60, 45, 0.2};
+  const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(70));
+  for (int i = 0; i < 3; ++i) tracker.track(ringFrame(ring));
+  REQUIRE(tracker.answeredFromWindow());
+  // Two frames without the ring: each still searched in a (growing) window first.
+  tracker.track(blank);
+  const int firstMiss = tracker.lastWindow().area();
+  CHECK(firstMiss > 0);
+  tracker.track(blank);
+  CHECK(tracker.lastWindow().area() > firstMiss);
+  // Back where it was: the window finds it and the track goes on.
+  auto d = tracker.track(ringFrame(ring));
+  CHECK(tracker.answeredFromWindow());
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
+  d = tracker.track(ringFrame(ring));
+  CHECK(tracker.answeredFromWindow());
+  // Three misses, more than coast_frames: the next frame goes straight to the full search.
+  for (int i = 0; i < 3; ++i) tracker.track(blank);
+  d = tracker.track(ringFrame(ring));
+  CHECK(tracker.lastWindow().area() == 0);
+  CHECK_FALSE(tracker.answeredFromWindow());
+  REQUIRE(d.ellipses.size() == 1);
+}
+
 TEST_CASE("a window answer is in full-frame coordinates and matches the full search") {
   dockring::RingTracker tracker;
   dockring::EllipseDetector full;
@@ -71,5 +100,8 @@ TEST_CASE("TrackingOptions::Check names bad fields") {
   CHECK(o.Check().empty());
   o.roiScale = 0.5;
   CHECK(o.Check().find("roi_scale") != std::string::npos);
+  o = {};
+  o.coastFrames = -1;
+  CHECK(o.Check().find("coast_frames") != std::string::npos);
   CHECK_THROWS_AS(dockring::RingTracker({}, o), std::invalid_argument);
 }
