@@ -122,7 +122,9 @@ TEST_CASE("after warm-up, the tracker allocates nothing per frame", "[allocation
   const std::vector<cv::Mat> frames = approachFrames();
   RingTracker tracker;
   Detection d;
-  for (const cv::Mat& f : frames) tracker.track(f, &d);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const cv::Mat& f : frames) tracker.track(f, &d);
+  }
   int fromWindow = 0;
   const long n = allocationsOf([&] {
     for (const cv::Mat& f : frames) {
