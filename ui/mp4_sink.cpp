@@ -90,6 +90,9 @@ bool Mp4Sink::start(cv::Size size) {
   if (e.format->oformat->flags & AVFMT_GLOBALHEADER) e.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* codecOptions = nullptr;
   av_dict_set(&codecOptions, "preset", "veryfast", 0);
+  // No B-frames or look-ahead: a frame is written as it comes (what a live monitor wants), and
+  // the encoder holds a few frames instead of dozens (about 100 MB less at 1280x720).
+  av_dict_set(&codecOptions, "tune", "zerolatency", 0);
   rc = avcodec_open2(e.codec, h264, &codecOptions);
   av_dict_free(&codecOptions);
   if (rc < 0) return failed("opening the H.264 encoder for", rc);

@@ -54,9 +54,10 @@ TEST_CASE("a full disk under the MP4: the error is said, the MP4 so far plays", 
   const std::string probe = test::probeFrames(mp4);
   REQUIRE(probe.rfind("h264,", 0) == 0);
   const int played = std::stoi(probe.substr(5));
-  // Whole fragments of a second (at 50 fps, 50 frames) play; the cut one may not.
-  CHECK(played >= 50);
+  // Whole fragments play; the cut one, at most a second of video (50 frames at 50 fps), may not.
+  CHECK(played > 0);
   CHECK(played <= static_cast<int>(lines.size()));
+  CHECK(played >= static_cast<int>(lines.size()) - 50 - 2);
 }
 
 TEST_CASE("a full disk under the detections file: the error is said, every line whole",
