@@ -21,7 +21,7 @@ struct GroupingOptions {
   double tangentTolerance = 2.0;
   double tangentSlope = 0.12;
   // Chords drawn per direction for the parallel-chord centre.
-  int chordSamples = 12;
+  int chordSamples = 6;
   // Two pair centres of a triplet must agree within max(centreTolerance,
   // centreToleranceRelative x the triplet's half extent), pixels.
   double centreTolerance = 5.0;
