@@ -73,6 +73,14 @@ void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* storage, cv::Mat* lab
     int x = 0;
     for (; x + 8 <= w; x += 8) {
       uint64_t word;
+      if (x + 32 <= w) {  // four words at once over the empty stretches
+        uint64_t words[4];
+        std::memcpy(words, e + x, sizeof words);
+        if ((words[0] | words[1] | words[2] | words[3]) == 0) {
+          x += 24;
+          continue;
+        }
+      }
       std::memcpy(&word, e + x, sizeof word);
       if (word == 0) continue;
       for (int k = x; k < x + 8; ++k) {
@@ -124,6 +132,35 @@ Eigen::Vector2d endNormal(const EdgeMap& edges, const std::vector<cv::Point>& pt
 
 Eigen::Vector2d toVec(cv::Point p) {
   return {double(p.x), double(p.y)};
+}
+
+// Orders out->component by the key x - y (`falling`) or x + y, then by x: a counting sort over
+// the few keys an arc spans, then insertion within each key (a pixel or two), so the order is
+// that of a comparison sort at a fraction of its cost.
+void sortAlongDiagonal(bool falling, ArcSet* out) {
+  std::vector<cv::Point>& pts = out->component;
+  auto key = [falling](const cv::Point& p) { return falling ? p.x - p.y : p.x + p.y; };
+  int lo = key(pts[0]), hi = lo;
+  for (const cv::Point& p : pts) {
+    lo = std::min(lo, key(p));
+    hi = std::max(hi, key(p));
+  }
+  std::vector<int>& start = out->keyStart;
+  start.assign(hi - lo + 2, 0);
+  for (const cv::Point& p : pts) ++start[key(p) - lo + 1];
+  for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  std::vector<cv::Point>& sorted = out->sortedComponent;
+  sorted.resize(pts.size());
+  for (const cv::Point& p : pts) sorted[start[key(p) - lo]++] = p;
+  for (size_t i = 1; i < sorted.size(); ++i) {
+    const cv::Point p = sorted[i];
+    size_t j = i;
+    for (; j > 0 && key(sorted[j - 1]) == key(p) && sorted[j - 1].x > p.x; --j) {
+      sorted[j] = sorted[j - 1];
+    }
+    sorted[j] = p;
+  }
+  pts.swap(sorted);
 }
 
 // Appends points[begin, end) of the component as one arc, if it is long and curved enough.
@@ -199,12 +236,7 @@ void extractArcs(const EdgeMap& edges, const ArcOptions& options, ArcSet* out) {
     // Along a quarter arc the tangent keeps one diagonal direction, so the arc is monotone in
     // this key: x - y where the gradient is (+,+) or (-,-), x + y otherwise.
     const bool falling = (q == 0 || q == 2);
-    std::sort(out->component.begin(), out->component.end(),
-              [falling](const cv::Point& p1, const cv::Point& p2) {
-                const int k1 = falling ? p1.x - p1.y : p1.x + p1.y;
-                const int k2 = falling ? p2.x - p2.y : p2.x + p2.y;
-                return k1 != k2 ? k1 < k2 : p1.x < p2.x;
-              });
+    sortAlongDiagonal(falling, out);
     splitAndEmit(edges, options, q, out);
   }
 }

@@ -17,8 +17,9 @@ namespace dockring {
 struct RefinementOptions {
   // Turn the refit off to report the triplet fit as it is.
   bool enabled = true;
-  // Rounds of gather-and-refit.
-  int iterations = 2;
+  // Rounds of gather-and-refit. One: a second moved the centre by under 0.002 px (median) on
+  // the synth clip and the docking_lab photos, at the cost of the first.
+  int iterations = 1;
 
   std::string Check() const;
 };

@@ -1,3 +1,6 @@
+#include <cmath>
+#include <random>
+
 #include <catch2/catch.hpp>
 
 #include "detector/selection.h"
@@ -40,4 +43,27 @@ TEST_CASE("chooseRing: dark inside only, enough support, largest among the best"
   c[1].quality = 0.5;  // far below the best: the small one wins
   CHECK(dockring::chooseRing(c, o) == 0);
   CHECK(dockring::chooseRing({candidate(0, 10, 0.9, Polarity::BrightInside)}, o) == -1);
+}
+
+TEST_CASE("sameEllipse agrees with a fine IoU on random near pairs") {
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int agree = 0, total = 0;
+  for (int i = 0; i < 600; ++i) {
+    const double a = 10 + 60 * (u(random) + 1), b = a * (0.3 + 0.35 * (u(random) + 1));
+    const dockring::Ellipse e1{100, 100, a, b, 1.5 * (u(random) + 1)};
+    // Shifts, axis changes and turns from tiny (duplicates) to large (other ellipses).
+    const double scale = std::pow(10.0, -2.5 + 2.5 * (u(random) + 1) / 2);
+    const dockring::Ellipse e2{e1.x + scale * b * u(random), e1.y + scale * b * u(random),
+                               a * (1 + scale * u(random)), b * (1 + scale * u(random)),
+                               e1.angleRad + scale * u(random)};
+    const double iou = dockring::ellipseIoU(e1, e2, 512);
+    if (std::abs(iou - 0.7) < 0.02) continue;  // the 32-gon's own error band
+    ++total;
+    INFO("iou " << iou << " scale " << scale);
+    CHECK(dockring::sameEllipse(e1, e2, 0.7) == (iou >= 0.7));
+    agree += dockring::sameEllipse(e1, e2, 0.7) == (iou >= 0.7);
+  }
+  CHECK(total > 500);
+  CHECK(agree == total);
 }
