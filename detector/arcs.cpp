@@ -55,10 +55,14 @@ namespace {
 // a few percent of a frame.
 void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* storage, cv::Mat* labels,
                             std::vector<cv::Point>* edgePixels) {
-  viewInto(storage, edges.edges.size(), CV_8UC1, labels);
-  for (int y = 0; y < labels->rows; ++y) {
-    std::memset(labels->ptr<uchar>(y), 0, labels->cols);  // setTo would allocate for its scalar
+  // The labels inside a border of zeros, so the component walk needs no bounds checks.
+  const cv::Size size = edges.edges.size();
+  cv::Mat padded;
+  viewInto(storage, {size.width + 2, size.height + 2}, CV_8UC1, &padded);
+  for (int y = 0; y < padded.rows; ++y) {
+    std::memset(padded.ptr<uchar>(y), 0, padded.cols);  // setTo would allocate for its scalar
   }
+  *labels = padded(cv::Rect(1, 1, size.width, size.height));
   edgePixels->clear();
   const int w = edges.edges.cols;
   for (int y = 0; y < edges.edges.rows; ++y) {
@@ -93,25 +97,26 @@ void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* storage, cv::Mat* lab
   }
 }
 
-// Collects the 8-connected pixels of label `label` around `seed`, clearing them in `labels`.
+// Collects the 8-connected pixels of label `label` around `seed`, clearing them in `labels`,
+// which must have a border of zeros around it.
 void collectComponent(cv::Mat* labels, cv::Point seed, uchar label, std::vector<cv::Point>* stack,
                       std::vector<cv::Point>* component) {
   component->clear();
   stack->clear();
   stack->push_back(seed);
   labels->at<uchar>(seed) = 0;
-  const int w = labels->cols, h = labels->rows;
+  // The rows just outside the labels are the zero border (labelGradientQuadrants).
+  const size_t step = labels->step;
   while (!stack->empty()) {
     const cv::Point p = stack->back();
     stack->pop_back();
     component->push_back(p);
     for (int dy = -1; dy <= 1; ++dy) {
       const int y = p.y + dy;
-      if (y < 0 || y >= h) continue;
-      uchar* row = labels->ptr<uchar>(y);
+      uchar* row = labels->data + static_cast<ptrdiff_t>(y) * static_cast<ptrdiff_t>(step);
       for (int dx = -1; dx <= 1; ++dx) {
         const int x = p.x + dx;
-        if (x < 0 || x >= w || row[x] != label) continue;
+        if (row[x] != label) continue;
         row[x] = 0;
         stack->push_back({x, y});
       }

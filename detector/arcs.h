@@ -75,8 +75,8 @@ struct ArcSet {
   std::vector<cv::Point> component;
   std::vector<cv::Point> stack;
   std::vector<std::pair<int, int>> ranges;
-  std::vector<int> keyStart;                 // the counting sort's bucket offsets
-  std::vector<cv::Point> sortedComponent;    // the counting sort's output
+  std::vector<int> keyStart;               // the counting sort's bucket offsets
+  std::vector<cv::Point> sortedComponent;  // the counting sort's output
 };
 
 // Eq. 1: 0..3 for quadrants I..IV, or -1 when dx or dy is zero.

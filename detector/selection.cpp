@@ -35,10 +35,10 @@ bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou, PolygonScratc
   const double bMin = std::min(e1.b, e2.b), aMax = std::max(e1.a, e2.a);
   double turn = std::fmod(std::abs(e1.angleRad - e2.angleRad), M_PI);
   turn = std::min(turn, M_PI - turn);
-  const double eps = d / bMin +
-                     std::max(std::abs(e1.a - e2.a) / std::min(e1.a, e2.a),
-                              std::abs(e1.b - e2.b) / bMin) +
-                     (aMax / bMin - 1.0) * turn;
+  const double eps =
+      d / bMin +
+      std::max(std::abs(e1.a - e2.a) / std::min(e1.a, e2.a), std::abs(e1.b - e2.b) / bMin) +
+      (aMax / bMin - 1.0) * turn;
   if (eps < 0.5 && std::pow((1 - eps) / (1 + eps), 2) >= iou + 0.05) return true;
   // 32 vertices: IoU within about 0.5 %, plenty for telling duplicates apart, 4x cheaper than 64.
   return ellipseIoU(e1, e2, 32, scratch) >= iou;
