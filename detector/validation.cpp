@@ -36,9 +36,11 @@ double arcScore(const std::vector<cv::Point>& points,
   return total > 0 ? double(inliers) / total : 0.0;
 }
 
-PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
-                                  const ValidationOptions& o, double stopBelow) {
-  const int samples = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
+namespace {
+
+// perimeterSupport over `samples` evenly spaced perimeter points.
+PerimeterSupport supportAt(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                           const ValidationOptions& o, double stopBelow, int samples) {
   const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
   const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
   int inside = 0, hits = 0, tightHits = 0;
@@ -80,6 +82,22 @@ PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polari
   s.support = inside > 0 ? double(hits) / inside : 0.0;
   s.tightSupport = inside > 0 ? double(tightHits) / inside : 0.0;
   return s;
+}
+
+}  // namespace
+
+PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                                  const ValidationOptions& o, double stopBelow) {
+  const int samples = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
+  // A quarter of the samples first: most candidates of a cluttered frame are far below the
+  // bar, and a quarter of the work tells. Within reach of it, the full count decides.
+  constexpr double kCoarseMargin = 0.15;
+  if (stopBelow > kCoarseMargin && samples >= 64) {
+    const PerimeterSupport coarse =
+        supportAt(edges, e, polarity, o, stopBelow - kCoarseMargin, samples / 4);
+    if (coarse.support < stopBelow - kCoarseMargin) return coarse;
+  }
+  return supportAt(edges, e, polarity, o, stopBelow, samples);
 }
 
 }  // namespace dockring
