@@ -93,9 +93,11 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
     }
     // Only the predicted ring counts: a smaller ellipse inside the window (a marker in the
     // hatch) must not capture the track.
+    // A coasting track has no fresh size to go by: there the answer must match it closer
+    // (half the log range), or the ring face's outer rim, 1.3x larger, could take over.
+    const double range = std::log(options_.maxSizeChange) * (missed_ > 0 ? 0.5 : 1.0);
     fromWindow_ = !result.ellipses.empty() &&
-                  std::abs(std::log(result.ellipses[0].ellipse.a / predicted->a)) <
-                      std::log(options_.maxSizeChange);
+                  std::abs(std::log(result.ellipses[0].ellipse.a / predicted->a)) < range;
   }
   if (!fromWindow_) {
     sinceFullSearch_ = 0;

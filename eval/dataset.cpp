@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "eval/json_lines.h"
+
 namespace dockring {
 
 namespace fs = std::filesystem;
@@ -77,33 +79,25 @@ std::vector<DatasetImage> loadDataset(DatasetKind kind, const std::string& dir,
 std::vector<TruthRecord> parseTruthJsonl(std::istream& in, const std::string& name,
                                          std::string* error) {
   std::vector<TruthRecord> records;
-  std::string line;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = name + ":" + std::to_string(lineNo) + ": ";
-    try {
-      const auto j = nlohmann::json::parse(line);
-      TruthRecord r;
-      r.image = j.at("image").get<std::string>();
-      const auto& e = j.at("ellipse");
-      if (!e.is_null()) {
-        Ellipse el{e.at("x").get<double>(), e.at("y").get<double>(), e.at("a").get<double>(),
-                   e.at("b").get<double>(), e.at("angle").get<double>() * M_PI / 180.0};
-        if (!isProperEllipse(el)) {
-          *error = where + "an ellipse needs a finite centre and positive finite axes";
-          return {};
+  const bool ok = forEachJsonLine(
+      in, name,
+      [&records](const nlohmann::json& j) -> std::string {
+        TruthRecord r;
+        r.image = j.at("image").get<std::string>();
+        const auto& e = j.at("ellipse");
+        if (!e.is_null()) {
+          const Ellipse el{e.at("x").get<double>(), e.at("y").get<double>(),
+                           e.at("a").get<double>(), e.at("b").get<double>(),
+                           e.at("angle").get<double>() * M_PI / 180.0};
+          if (!isProperEllipse(el))
+            return "an ellipse needs a finite centre and positive finite axes";
+          r.ellipse = canonicalEllipse(el);
         }
-        r.ellipse = canonicalEllipse(el);
-      }
-      records.push_back(std::move(r));
-    } catch (const nlohmann::json::exception& ex) {
-      *error = where + ex.what();
-      return {};
-    }
-  }
-  return records;
+        records.push_back(std::move(r));
+        return "";
+      },
+      error);
+  return ok ? records : std::vector<TruthRecord>{};
 }
 
 std::vector<TruthRecord> readTruthJsonl(const std::string& path, std::string* error) {

@@ -6,25 +6,11 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/ffprobe.h"
+
 namespace dockring {
 
 namespace fs = std::filesystem;
-
-namespace {
-// ffprobe's count of decoded frames, codec and size, as "h264,162,122,25".
-std::string probe(const std::string& path) {
-  const std::string cmd =
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " +
-      path;
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  char buffer[256] = {0};
-  if (!pipe || !fgets(buffer, sizeof buffer, pipe.get())) return "";
-  std::string s(buffer);
-  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
-  return s;
-}
-}  // namespace
 
 TEST_CASE("every frame written is in the H.264 MP4, odd sizes padded and said", "[mp4]") {
   const fs::path dir = fs::temp_directory_path() / "dockring_mp4_sink";
@@ -39,7 +25,7 @@ TEST_CASE("every frame written is in the H.264 MP4, odd sizes padded and said", 
   REQUIRE(sink->close());
   CHECK(sink->framesWritten() == 25);
   CHECK(sink->note() == "161x121 padded to 162x122 for H.264");
-  CHECK(probe(path) == "h264,162,122,25");
+  CHECK(test::probeStream(path, "codec_name,width,height,nb_read_frames") == "h264,162,122,25");
 }
 
 TEST_CASE("an MP4 path that cannot be written is refused before any frame", "[mp4]") {
