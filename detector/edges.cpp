@@ -49,7 +49,8 @@ const cv::Mat& toGray8(const cv::Mat& image, cv::Mat* gray, cv::Mat* scratch) {
 
 // The two per-pixel passes are built for AVX2 as well as the baseline, picked at run time
 // (GCC's function multi-versioning), as OpenCV's own kernels are.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+// Not under ThreadSanitizer: the clones' resolvers run before its runtime is up and crash.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_THREAD__)
 #define DOCKRING_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define DOCKRING_VECTOR_CLONES
