@@ -35,9 +35,8 @@ cv::Mat readImage(const std::string& path, std::string* error) {
     *error = "cannot decode the image (unknown format, truncated or too large)";
     return {};
   }
-  if (static_cast<long long>(image.rows) * image.cols > kMaxDetectPixels) {
-    *error = "image too large (" + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
-             ", the limit is " + std::to_string(kMaxDetectPixels) + " pixels)";
+  if (const std::string reason = oversizeReason(image.size()); !reason.empty()) {
+    *error = "image too large (" + reason + ")";
     return {};
   }
   return image;

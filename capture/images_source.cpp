@@ -79,10 +79,8 @@ ReadStatus ImagesSource::read(Frame* frame) {
     return fail(current_ + ": cannot decode (" + e.msg + ")");
   }
   if (image.empty()) return fail(current_ + ": cannot decode (unknown format or truncated)");
-  if (static_cast<long long>(image.rows) * image.cols > kMaxDetectPixels) {
-    return fail(current_ + ": image too large (" + std::to_string(image.cols) + "x" +
-                std::to_string(image.rows) + ", the limit is " + std::to_string(kMaxDetectPixels) +
-                " pixels)");
+  if (const std::string reason = oversizeReason(image.size()); !reason.empty()) {
+    return fail(current_ + ": image too large (" + reason + ")");
   }
   if (realtime_ && fps_ > 0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / fps_));
   frame->image = image;

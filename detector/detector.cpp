@@ -26,6 +26,12 @@ EllipseDetector::EllipseDetector(const DetectorOptions& options) : options_(opti
   if (!problem.empty()) throw std::invalid_argument(problem);
 }
 
+std::string oversizeReason(cv::Size size) {
+  if (static_cast<long long>(size.width) * size.height <= kMaxDetectPixels) return "";
+  return std::to_string(size.width) + "x" + std::to_string(size.height) + ", the limit is " +
+         std::to_string(kMaxDetectPixels) + " pixels";
+}
+
 Detection EllipseDetector::detect(const cv::Mat& image, DetectMode mode) {
   Detection result;
   detect(image, mode, &result);
@@ -41,10 +47,8 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   arcs_.arcs.clear();
   candidates_.clear();
   if (image.empty() || image.rows < 8 || image.cols < 8) return;
-  if (static_cast<long long>(image.rows) * image.cols > kMaxDetectPixels) {
-    throw std::length_error("frame too large (" + std::to_string(image.cols) + "x" +
-                            std::to_string(image.rows) + ", the limit is " +
-                            std::to_string(kMaxDetectPixels) + " pixels)");
+  if (const std::string reason = oversizeReason(image.size()); !reason.empty()) {
+    throw std::length_error("frame too large (" + reason + ")");
   }
   mode_ = mode;
 

@@ -22,6 +22,10 @@ namespace dockring {
 // the detector's buffers take about 12 bytes a pixel, so a 20000x20000 frame would need 5 GB.
 constexpr long long kMaxDetectPixels = 100LL * 1000 * 1000;
 
+// Empty when a frame of `size` is within kMaxDetectPixels, else "WxH, the limit is N pixels":
+// the one wording for every place that refuses such a frame.
+std::string oversizeReason(cv::Size size);
+
 enum class DetectMode {
   Ring,  // the docking ring: at most one dark-inside ellipse
   All,   // every ellipse of either polarity, best first

@@ -50,8 +50,9 @@ TEST_CASE("a 20000x20000 frame is refused with the pixel limit, before any buffe
     CHECK(std::string(e.what()) == "frame too large (20000x20000, the limit is 100000000 pixels)");
   }
   CHECK(detector.edges().gray.total() < 1000u * 1000u);
-  // The largest frame a camera may be asked for (8192x8192 = 67 Mpixels) is under the limit.
-  CHECK(8192LL * 8192 <= kMaxDetectPixels);
+  CHECK(oversizeReason({20000, 20000}) == "20000x20000, the limit is 100000000 pixels");
+  // The largest frame a camera may be asked for (8192x8192, 67 Mpixels) is under the limit.
+  CHECK(oversizeReason({8192, 8192}).empty());
 }
 
 TEST_CASE("16-bit, float, signed and 4-channel frames are converted and detected", "[hostile]") {
