@@ -8,6 +8,7 @@
 
 #include "tests/child_process.h"
 #include "tests/ffprobe.h"
+#include "tests/file_text.h"
 #include "tests/json_lines.h"
 
 namespace dockring {
@@ -18,11 +19,6 @@ using namespace std::chrono_literals;
 namespace {
 
 const fs::path kDir = fs::temp_directory_path() / "dockring_output_faults";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 // `dockring run ARGS` under a file size limit of `kilobytes` (bash's ulimit -f counts KiB).
 test::ChildProcess runLimited(int kilobytes, const std::string& args, const fs::path& err) {
@@ -45,7 +41,7 @@ TEST_CASE("a full disk under the MP4: the error is said, the MP4 so far plays", 
                  err);
   REQUIRE(run.started());
   CHECK(run.wait(60s) == 1);
-  const std::string message = slurp(err);
+  const std::string message = test::readFile(err);
   INFO(message);
   CHECK(message.find("writing " + mp4.string() + " failed (File too large)") != std::string::npos);
   CHECK(fs::file_size(mp4) <= 200 * 1024);
@@ -71,7 +67,7 @@ TEST_CASE("a full disk under the detections file: the error is said, every line 
       err);
   REQUIRE(run.started());
   CHECK(run.wait(60s) == 1);
-  const std::string message = slurp(err);
+  const std::string message = test::readFile(err);
   INFO(message);
   CHECK(message.find("dockring run: writing " + detections.string() +
                      " failed (File too large); the lines before it are whole") !=
@@ -103,7 +99,7 @@ TEST_CASE("SIGINT and SIGTERM at 20 random moments: every MP4 plays, every line 
     std::this_thread::sleep_for(std::chrono::milliseconds(waitMs));
     run.signal(signal);
     INFO("trial " << trial << ": " << strsignal(signal) << " after " << waitMs << " ms\n"
-                  << slurp(kDir / "signal.err"));
+                  << test::readFile(kDir / "signal.err"));
     const int code = run.wait(15s);
     if (code == 128 + signal) {
       // The signal came before main() could install its handler (a slow start, e.g. under

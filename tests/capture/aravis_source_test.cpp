@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "detector/detector.h"
+#include "tests/file_text.h"
 #include "tests/test_scenes.h"
 
 extern char** environ;
@@ -77,11 +78,6 @@ struct CommandResult {
   int exitCode;
   std::string out, err;
 };
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 // Every line is a whole JSON object; returns how many.
 int wholeJsonLines(const fs::path& p) {
@@ -146,8 +142,8 @@ TEST_CASE("dockring run grabs from the GigE fake camera on loopback without fail
                           " 2>" + err.string();
   REQUIRE(std::system(cmd.c_str()) == 0);
   CHECK(wholeJsonLines(detections) == 40);
-  const std::string summary = slurp(out);
-  INFO(summary << slurp(err));
+  const std::string summary = test::readFile(out);
+  INFO(summary << test::readFile(err));
   CHECK(summary.find("40 processed") != std::string::npos);
   CHECK(summary.find(", failures 0,") != std::string::npos);
 }
@@ -176,7 +172,7 @@ TEST_CASE("killing the GigE camera mid-run ends the run with the error, frames s
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(30));
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 1);
-  const std::string message = slurp(err);
+  const std::string message = test::readFile(err);
   INFO(message);
   CHECK((message.find("camera lost") != std::string::npos ||
          message.find("no frame for") != std::string::npos));
@@ -208,14 +204,14 @@ TEST_CASE("with --reconnect, a GigE camera killed and restarted mid-run: the run
   });
   const int status = std::system(cmd.c_str());
   restarter.join();
-  const std::string message = slurp(err);
-  INFO(message << slurp(out));
+  const std::string message = test::readFile(err);
+  INFO(message << test::readFile(out));
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
   CHECK(wholeJsonLines(detections) == 60);
   CHECK(message.find("; reconnecting for up to 30.0 s") != std::string::npos);
   CHECK(message.find("reconnected after ") != std::string::npos);
-  CHECK(slurp(out).find("reconnections 1") != std::string::npos);
+  CHECK(test::readFile(out).find("reconnections 1") != std::string::npos);
 }
 
 }  // namespace dockring

@@ -9,6 +9,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "synth/synth_sequence.h"
+#include "tests/file_text.h"
 
 namespace dockring::test {
 
@@ -29,8 +30,7 @@ inline bool writeSynthMp4(const std::string& path, int frames, int width, int he
 
 // Copies the first `share` of `from` to `to`.
 inline void truncatedCopy(const std::string& from, const std::string& to, double share) {
-  std::ifstream in(from, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = readFile(from);
   std::ofstream(to, std::ios::binary)
       .write(bytes.data(), static_cast<std::streamsize>(bytes.size() * share));
 }

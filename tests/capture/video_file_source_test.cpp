@@ -106,9 +106,7 @@ TEST_CASE("a truncated MP4 ends with an error, never a silent short read", "[vid
 }
 
 TEST_CASE("bit-flipped MP4s: an answer or a clear error, never a crash or a hang", "[video]") {
-  std::ifstream in(synthMp4(), std::ios::binary);
-  const std::string original((std::istreambuf_iterator<char>(in)),
-                             std::istreambuf_iterator<char>());
+  const std::string original = test::readFile(synthMp4());
   REQUIRE(original.size() > 10000);
   EllipseDetector detector;
   std::mt19937 random(11);
