@@ -15,7 +15,8 @@ namespace dockring {
 
 namespace {
 
-bool loadFrames(const BenchArgs& args, std::vector<cv::Mat>* frames, std::ostream& err) {
+bool loadFrames(const BenchArgs& args, std::vector<cv::Mat>* frames,
+                std::vector<FrameTruth>* truths, std::ostream& err) {
   for (const std::string& path : args.images) {
     std::string error;
     cv::Mat img = readImage(path, &error);
@@ -24,6 +25,7 @@ bool loadFrames(const BenchArgs& args, std::vector<cv::Mat>* frames, std::ostrea
       return false;
     }
     frames->push_back(img);
+    truths->emplace_back();  // unknown
   }
   for (const std::string& size : args.sizes) {
     ApproachOptions o;
@@ -34,7 +36,11 @@ bool loadFrames(const BenchArgs& args, std::vector<cv::Mat>* frames, std::ostrea
     o.frames = args.synthFrames;
     o.negatives = args.synthFrames / 6;
     const SynthSequence sequence(o);
-    for (int i = 0; i < sequence.size(); ++i) frames->push_back(sequence.frame(i).image);
+    for (int i = 0; i < sequence.size(); ++i) {
+      SynthFrame f = sequence.frame(i);
+      frames->push_back(f.image);
+      truths->push_back({true, f.truth});
+    }
   }
   if (frames->empty()) {
     err << "dockring bench: no frames: give images, or --synth N with --size WxH\n";
@@ -63,14 +69,15 @@ int runBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   std::vector<cv::Mat> frames;
-  if (!loadFrames(args, &frames, err)) return 2;
+  std::vector<FrameTruth> truths;
+  if (!loadFrames(args, &frames, &truths, err)) return 2;
   BenchOptions o;
   o.repetitions = args.repetitions;
   o.mode = args.all ? DetectMode::All : DetectMode::Ring;
   // Single thread for detector and baselines alike: the figures compare algorithms, not pools.
   const int threads = cv::getNumThreads();
   cv::setNumThreads(1);
-  std::vector<FrameTimes> times = timeFrames(frames, o);
+  std::vector<FrameTimes> times = timeFrames(frames, truths, o);
   if (args.track) addTrackingTimes(frames, o, &times);
   const auto summary = summarizeBySize(times);
   cv::setNumThreads(threads);

@@ -104,12 +104,12 @@ int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
     }
     const Detection d = args.track ? tracker.track(image) : detector.detect(image, mode);
     auto line = detectionToJson(path, image.cols, image.rows, d);
-    if (args.track) line["search"] = tracker.answeredFromWindow() ? "window" : "full";
+    if (args.track) line["search"] = trackSearchName(tracker.answeredBy());
     out << line.dump() << "\n";
     // Arcs found in a window are in the window's coordinates: only the ellipse is drawn then.
-    const ArcSet& arcs = !args.track                    ? detector.arcs()
-                         : tracker.answeredFromWindow() ? noArcs
-                                                        : tracker.detector().arcs();
+    const ArcSet& arcs = !args.track                                   ? detector.arcs()
+                         : tracker.answeredBy() == TrackSearch::Window ? noArcs
+                                                                       : tracker.arcs();
     if (!args.drawDir.empty() && !writeAnnotated(args.drawDir, path, image, d, arcs)) {
       err << "dockring detect: cannot write an annotated image into " << args.drawDir << "\n";
       ++failures;

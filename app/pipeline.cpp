@@ -137,10 +137,10 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
         mailbox.close();
         break;
       }
-      r.fromWindow = tracking && tracker.answeredFromWindow();
+      r.search = tracking ? tracker.answeredBy() : TrackSearch::Full;
       if (options.keepArcs) {
-        copyArcs(tracking ? tracker.detector().arcs() : detector.arcs(),
-                 r.fromWindow ? tracker.lastWindow().tl() : cv::Point(), &r.arcs);
+        copyArcs(tracking ? tracker.arcs() : detector.arcs(),
+                 tracking ? tracker.arcsOffset() : cv::Point(), &r.arcs);
       }
       r.done = Clock::now();
       r.latencyMs = std::chrono::duration<double, std::milli>(r.done - r.frame.received).count();

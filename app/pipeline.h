@@ -34,8 +34,8 @@ struct FrameResult {
   int64_t index = 0;  // processed frames before this one
   Frame frame;
   Detection detection;
-  ArcSet arcs;              // in frame coordinates; empty unless keepArcs
-  bool fromWindow = false;  // the tracker's window search answered
+  ArcSet arcs;                             // in frame coordinates; empty unless keepArcs
+  TrackSearch search = TrackSearch::Full;  // how the tracker found its answer
   std::chrono::steady_clock::time_point done;
   double latencyMs = 0;         // from leaving the source to the detection's end
   int64_t droppedSource = 0;    // frames the source lost so far (sequence gaps)

@@ -65,7 +65,7 @@ std::vector<std::string> RenderSession::hudLines(const FrameResult& r) const {
     const Ellipse e = canonicalEllipse(d.ellipse);
     std::snprintf(line, sizeof line, "ring (%.1f, %.1f)  a %.1f  b %.1f  %.1f deg  score %.2f  %s",
                   e.x, e.y, e.a, e.b, e.angleRad * 180 / M_PI, d.quality,
-                  r.fromWindow ? "window" : "full");
+                  trackSearchName(r.search));
     lines.push_back(line);
   }
   const StageTimes& ms = r.detection.ms;

@@ -69,7 +69,7 @@ nlohmann::ordered_json runResultToJson(const FrameResult& r,
   j["latency_ms"] = std::round(r.latencyMs * 1000) / 1000;
   j["dropped_source"] = r.droppedSource;
   j["dropped_pipeline"] = r.droppedPipeline;
-  j["search"] = r.fromWindow ? "window" : "full";
+  j["search"] = trackSearchName(r.search);
   const nlohmann::ordered_json detection =
       detectionToJson(frameName(r), r.frame.image.cols, r.frame.image.rows, r.detection);
   for (auto it = detection.begin(); it != detection.end(); ++it) j[it.key()] = it.value();

@@ -41,6 +41,11 @@ std::vector<TargetCheck> checkTargets(const std::vector<SizeSummary>& summary, D
     if (s.mean.count("tracked")) {
       add(&checks, size + ": full-frame / tracking >= 3x", total / s.mean.at("tracked"), 3.0,
           false);
+      if (s.full.positives > 0) {
+        add(&checks, size + ": tracking's found rate within 1 point of the full frame's",
+            s.tracked.rate() - s.full.rate(), -1.0, false);
+        checks.back().unit = " points";
+      }
     }
   }
   return checks;
@@ -50,8 +55,8 @@ std::string targetsMarkdown(const std::vector<TargetCheck>& checks) {
   std::string md = "\n### Targets (issue 6)\n\n";
   char line[200];
   for (const TargetCheck& c : checks) {
-    std::snprintf(line, sizeof line, "- [%s] %s: %.2fx\n", c.met ? "met" : "NOT met",
-                  c.name.c_str(), c.measured);
+    std::snprintf(line, sizeof line, c.unit == "x" ? "- [%s] %s: %.2f%s\n" : "- [%s] %s: %+.1f%s\n",
+                  c.met ? "met" : "NOT met", c.name.c_str(), c.measured, c.unit.c_str());
     md += line;
   }
   return md;

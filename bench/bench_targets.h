@@ -15,10 +15,12 @@ struct TargetCheck {
   double limit = 0;     // the ratio asked for
   bool atMost = true;   // measured must be <= limit (else >= limit)
   bool met = false;
+  std::string unit = "x";  // of measured: a ratio, or " points" of found rate
 };
 
 // Ring mode: per size, mean total <= 1.5x mean Canny, p95 total <= 3x p95 Canny, EDCircles
-// mean >= 3x detector mean; with tracking times, full / tracked >= 3x. All mode: EDCircles mean
+// mean >= 3x detector mean; with tracking times, full / tracked >= 3x and, where the truth is
+// known, the tracker's found rate at least the full frame's less 1 point. All mode: EDCircles mean
 // >= 1.5x detector mean. Quantities missing from the run (EDCircles not built) are skipped.
 std::vector<TargetCheck> checkTargets(const std::vector<SizeSummary>& summary, DetectMode mode);
 

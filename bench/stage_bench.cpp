@@ -48,7 +48,8 @@ bool edCirclesAvailable() {
 #endif
 }
 
-std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames, const BenchOptions& o) {
+std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames,
+                                   const std::vector<FrameTruth>& truths, const BenchOptions& o) {
   EllipseDetector detector(o.detector);
   std::vector<FrameTimes> out;
   cv::Mat gray, edges;
@@ -56,14 +57,18 @@ std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames, const Ben
   cv::Ptr<cv::ximgproc::EdgeDrawing> ed = cv::ximgproc::createEdgeDrawing();
   std::vector<cv::Vec6d> ellipses;
 #endif
-  for (const cv::Mat& frame : frames) {
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const cv::Mat& frame = frames[i];
     if (frame.channels() == 3) {
       cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
     } else {
       gray = frame;
     }
     std::map<std::string, std::vector<double>> samples;
-    detector.detect(gray, o.mode);  // warm the buffers for this size
+    FrameTimes ft;
+    const Detection warm = detector.detect(gray, o.mode);  // also warms the buffers for this size
+    if (!warm.ellipses.empty()) ft.full = warm.ellipses[0].ellipse;
+    if (i < truths.size()) ft.truth = truths[i];
     for (int r = 0; r < o.repetitions; ++r) {
       const StageTimes t = detector.detect(gray, o.mode).ms;
       samples["edges"].push_back(t.edges);
@@ -83,7 +88,6 @@ std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames, const Ben
       }));
 #endif
     }
-    FrameTimes ft;
     ft.size = gray.size();
     for (auto& [name, v] : samples) ft.ms[name] = median(v);
     out.push_back(ft);
@@ -93,10 +97,27 @@ std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames, const Ben
 
 namespace {
 
+void countFound(const FrameTruth& truth, const std::optional<Ellipse>& answer, FoundCounts* c) {
+  if (!truth.known) return;
+  if (!truth.ring) {
+    ++c->negatives;
+    c->falseAlarms += answer.has_value();
+    return;
+  }
+  ++c->positives;
+  c->found += answer && ellipseIoU(*answer, *truth.ring) >= 0.8;
+}
+
 SizeSummary summarize(cv::Size size, const std::vector<const FrameTimes*>& list) {
   SizeSummary s;
   s.size = size;
   s.frames = static_cast<int>(list.size());
+  for (const FrameTimes* t : list) {
+    countFound(t->truth, t->full, &s.full);
+    if (!t->ms.count("tracked")) continue;
+    countFound(t->truth, t->tracked, &s.tracked);
+    ++s.searches[static_cast<int>(t->search)];
+  }
   {
     for (const char* row : kRows) {
       std::vector<double> v;
@@ -123,7 +144,13 @@ void addTrackingTimes(const std::vector<cv::Mat>& frames, const BenchOptions& o,
     RingTracker tracker(o.detector);
     for (size_t i = 0; i < frames.size(); ++i) {
       if (i > 0 && frames[i].size() != frames[i - 1].size()) tracker.reset();  // a new sequence
-      samples[i].push_back(tracker.track(frames[i]).ms.total);
+      const Detection d = tracker.track(frames[i]);
+      samples[i].push_back(d.ms.total);
+      if (r == 0) {
+        (*times)[i].tracked =
+            d.ellipses.empty() ? std::nullopt : std::optional<Ellipse>(d.ellipses[0].ellipse);
+        (*times)[i].search = tracker.answeredBy();
+      }
     }
   }
   for (size_t i = 0; i < frames.size(); ++i) (*times)[i].ms["tracked"] = median(samples[i]);
@@ -167,7 +194,7 @@ std::string benchMarkdown(const std::vector<SizeSummary>& summary, const BenchOp
         {"total", "**total**"},
         {"canny", "cv::Canny alone (floor)"},
         {"edcircles", "EDCircles (peer)"},
-        {"tracked", "total, tracking (window first)"}};
+        {"tracked", "total, tracking (prediction first)"}};
     for (const auto& [key, label] : labels) {
       if (!s.mean.count(key)) continue;
       std::snprintf(buf, sizeof buf, "| %s | %.3f | %.3f |\n", label, s.mean.at(key),
@@ -187,6 +214,26 @@ std::string benchMarkdown(const std::vector<SizeSummary>& summary, const BenchOp
       std::snprintf(buf, sizeof buf, "full frame / tracking: mean %.2fx\n",
                     total / s.mean.at("tracked"));
       md << buf;
+      const double n = std::max(1, s.frames);
+      std::snprintf(buf, sizeof buf,
+                    "tracking answered along the normals %.1f %%, in a window %.1f %%, by the "
+                    "full frame %.1f %%\n",
+                    100.0 * s.searches[2] / n, 100.0 * s.searches[1] / n,
+                    100.0 * s.searches[0] / n);
+      md << buf;
+    }
+    if (s.full.positives > 0) {
+      std::snprintf(buf, sizeof buf,
+                    "found (IoU >= 0.8): full frame %d / %d (%.1f %%), %d false on %d negatives",
+                    s.full.found, s.full.positives, s.full.rate(), s.full.falseAlarms,
+                    s.full.negatives);
+      md << buf;
+      if (s.tracked.positives > 0) {
+        std::snprintf(buf, sizeof buf, "; tracking %d (%.1f %%), %d false", s.tracked.found,
+                      s.tracked.rate(), s.tracked.falseAlarms);
+        md << buf;
+      }
+      md << "\n";
     }
   }
   return md.str();
@@ -209,8 +256,19 @@ nlohmann::ordered_json benchJson(const std::vector<SizeSummary>& summary, const 
     if (s.mean.count("edcircles")) {
       e["edcircles_over_detector"] = s.mean.at("edcircles") / s.mean.at("total");
     }
-    if (s.mean.count("tracked"))
+    if (s.mean.count("tracked")) {
       e["full_over_tracking"] = s.mean.at("total") / s.mean.at("tracked");
+      e["tracking_searches"] = {
+          {"profile", s.searches[2]}, {"window", s.searches[1]}, {"full", s.searches[0]}};
+    }
+    if (s.full.positives > 0) {
+      e["found_percent"] = {{"full", s.full.rate()}};
+      e["false_alarms"] = {{"full", s.full.falseAlarms}};
+      if (s.tracked.positives > 0) {
+        e["found_percent"]["tracking"] = s.tracked.rate();
+        e["false_alarms"]["tracking"] = s.tracked.falseAlarms;
+      }
+    }
     j["sizes"].push_back(e);
   }
   return j;

@@ -3,7 +3,9 @@
 // frames, single thread, several repetitions, medians per frame.
 #pragma once
 
+#include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "detector/detector.h"
+#include "detector/tracking.h"
 
 namespace dockring {
 
@@ -20,11 +23,28 @@ struct BenchOptions {
   DetectorOptions detector;
 };
 
-// Per-frame medians of every timed quantity, milliseconds.
+// What is known of a frame's ring: synth frames know it (or its absence), images do not.
+struct FrameTruth {
+  bool known = false;
+  std::optional<Ellipse> ring;  // none on a negative frame
+};
+
+// Per-frame medians of every timed quantity, milliseconds, and what each way answered.
 struct FrameTimes {
   cv::Size size;
-  std::map<std::string, double> ms;  // edges, arcs, grouping, fit, validate, refine, total,
-                                     // canny, edcircles, tracked
+  std::map<std::string, double> ms;        // edges, arcs, grouping, fit, validate, refine, total,
+                                           // canny, edcircles, tracked
+  std::optional<Ellipse> full;             // the ring of the full-frame detection
+  std::optional<Ellipse> tracked;          // the ring the tracker gave (with tracking times)
+  TrackSearch search = TrackSearch::Full;  // how the tracker found it
+  FrameTruth truth;
+};
+
+// Found rates against the truth (IoU >= 0.8), over the frames whose truth is known.
+struct FoundCounts {
+  int positives = 0, negatives = 0;  // frames with and without the ring
+  int found = 0, falseAlarms = 0;    // right rings; rings reported on negative frames
+  double rate() const { return positives ? 100.0 * found / positives : 0.0; }
 };
 
 // Mean and 95th percentile of each quantity over the frames of one size.
@@ -32,12 +52,16 @@ struct SizeSummary {
   cv::Size size;  // 0x0: all frames together
   int frames = 0;
   std::map<std::string, double> mean, p95;
+  FoundCounts full, tracked;                // positives == 0: no truth known
+  std::array<int, 3> searches = {0, 0, 0};  // tracker answers by TrackSearch (with tracking)
 };
 
 // True when EDCircles was compiled in (OpenCV contrib's ximgproc found).
 bool edCirclesAvailable();
 
-std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames, const BenchOptions& o);
+// Times every frame; truths (empty, or one per frame) are kept for the found rates.
+std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames,
+                                   const std::vector<FrameTruth>& truths, const BenchOptions& o);
 
 // Adds "tracked": the RingTracker's time per frame, the frames taken in order as a video (a new
 // sequence where the size changes), median over o.repetitions passes.

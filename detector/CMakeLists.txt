@@ -6,6 +6,7 @@ add_library(dockring_detector
   ellipse_fit.cpp
   ellipse_geometry.cpp
   grouping.cpp
+  profile_search.cpp
   refinement.cpp
   selection.cpp
   tracking.cpp

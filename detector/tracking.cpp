@@ -1,10 +1,25 @@
 #include "detector/tracking.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 namespace dockring {
+
+namespace {
+
+void addTimes(const StageTimes& spent, StageTimes* ms) {
+  ms->edges += spent.edges;
+  ms->arcs += spent.arcs;
+  ms->grouping += spent.grouping;
+  ms->fit += spent.fit;
+  ms->validate += spent.validate;
+  ms->refine += spent.refine;
+  ms->total += spent.total;
+}
+
+}  // namespace
 
 std::string TrackingOptions::Check() const {
   if (!(roiScale >= 1.0)) return "tracking.roi_scale must be >= 1";
@@ -13,7 +28,11 @@ std::string TrackingOptions::Check() const {
   if (!(maxSizeChange > 1)) return "tracking.max_size_change must be > 1";
   if (fullSearchEvery < 1) return "tracking.full_search_every must be >= 1";
   if (coastFrames < 0) return "tracking.coast_frames must be >= 0";
-  return "";
+  if (!(profileRangeShare >= 0 && profileRangeShare <= 1))
+    return "tracking.profile_range_share must be in [0, 1]";
+  if (minProfileRange < 1) return "tracking.min_profile_range must be >= 1";
+  if (missesBeforeFullSearch < 0) return "tracking.misses_before_full_search must be >= 0";
+  return profile.Check();
 }
 
 RingTracker::RingTracker(const DetectorOptions& detector, const TrackingOptions& tracking)
@@ -69,6 +88,63 @@ std::optional<cv::Rect> RingTracker::predictWindow(const Ellipse& p, cv::Size fr
   return window;
 }
 
+const char* trackSearchName(TrackSearch search) {
+  switch (search) {
+    case TrackSearch::Window:
+      return "window";
+    case TrackSearch::Profile:
+      return "profile";
+    case TrackSearch::Full:
+      break;
+  }
+  return "full";
+}
+
+const ArcSet& RingTracker::arcs() const {
+  return answeredBy_ == TrackSearch::Profile ? profileScratch_.arcs : detector_.arcs();
+}
+
+cv::Point RingTracker::arcsOffset() const {
+  return answeredBy_ == TrackSearch::Window ? window_.tl() : cv::Point();
+}
+
+bool RingTracker::searchProfile(const cv::Mat& frame, const Ellipse& p, Detection* result) {
+  const double range =
+      (options_.profileRangeShare * p.a + options_.minProfileRange) * (1.0 + 0.5 * missed_);
+  result->ellipses.resize(1);
+  DetectedEllipse& found = result->ellipses[0];
+  const DetectorOptions& d = detector_.options();
+  if (!searchAlongNormals(frame, p, Polarity::DarkInside, range, options_.profile, d.fit,
+                          d.validation, &profileScratch_, &found) ||
+      std::abs(std::log(found.ellipse.a / p.a)) > std::log(options_.maxSizeChange) ||
+      std::hypot(found.ellipse.x - p.x, found.ellipse.y - p.y) > range) {
+    result->ellipses.clear();
+    return false;
+  }
+  return true;
+}
+
+bool RingTracker::searchWindow(const cv::Mat& frame, const Ellipse& p, Detection* result) {
+  const std::optional<cv::Rect> window = predictWindow(p, frame.size());
+  if (!window) return false;
+  window_ = *window;
+  const StageTimes spent = result->ms;
+  detector_.detect(frame(*window), DetectMode::Ring, result);
+  addTimes(spent, &result->ms);
+  for (auto& e : result->ellipses) {
+    e.ellipse.x += window->x;
+    e.ellipse.y += window->y;
+  }
+  // Only the predicted ring counts: a smaller ellipse inside the window (a marker in the
+  // hatch) must not capture the track.
+  if (!result->ellipses.empty() &&
+      std::abs(std::log(result->ellipses[0].ellipse.a / p.a)) < std::log(options_.maxSizeChange)) {
+    return true;
+  }
+  result->ellipses.clear();
+  return false;
+}
+
 Detection RingTracker::track(const cv::Mat& frame) {
   Detection result;
   track(frame, &result);
@@ -77,44 +153,38 @@ Detection RingTracker::track(const cv::Mat& frame) {
 
 void RingTracker::track(const cv::Mat& frame, Detection* out) {
   Detection& result = *out;
+  const auto start = std::chrono::steady_clock::now();
   const std::optional<Ellipse> predicted = predictRing();
   const bool refresh = ++sinceFullSearch_ >= options_.fullSearchEvery;
-  const std::optional<cv::Rect> window =
-      predicted && !refresh ? predictWindow(*predicted, frame.size()) : std::nullopt;
-  window_ = window.value_or(cv::Rect());
-  fromWindow_ = false;
+  window_ = cv::Rect();
   result.ellipses.clear();
   result.ms = {};
-  if (window) {
-    detector_.detect(frame(*window), DetectMode::Ring, &result);
-    for (auto& e : result.ellipses) {
-      e.ellipse.x += window->x;
-      e.ellipse.y += window->y;
+  bool found = false;
+  if (predicted && !refresh) {
+    answeredBy_ = TrackSearch::Profile;
+    found = searchProfile(frame, *predicted, &result);
+    // A coasting track does not try the window: see TrackingOptions::coastFrames.
+    if (!found && missed_ == 0) {
+      answeredBy_ = TrackSearch::Window;
+      found = searchWindow(frame, *predicted, &result);
     }
-    // Only the predicted ring counts: a smaller ellipse inside the window (a marker in the
-    // hatch) must not capture the track.
-    // A coasting track has no fresh size to go by: there the answer must match it closer
-    // (half the log range), or the ring face's outer rim, 1.3x larger, could take over.
-    const double range = std::log(options_.maxSizeChange) * (missed_ > 0 ? 0.5 : 1.0);
-    fromWindow_ = !result.ellipses.empty() &&
-                  std::abs(std::log(result.ellipses[0].ellipse.a / predicted->a)) < range;
   }
-  if (!fromWindow_) {
+  const bool waitForFull = predicted && !refresh && missed_ < options_.missesBeforeFullSearch;
+  if (!found && !waitForFull) {
+    answeredBy_ = TrackSearch::Full;
     sinceFullSearch_ = 0;
     const StageTimes spent = result.ms;
     detector_.detect(frame, DetectMode::Ring, &result);
-    result.ms.edges += spent.edges;
-    result.ms.arcs += spent.arcs;
-    result.ms.grouping += spent.grouping;
-    result.ms.fit += spent.fit;
-    result.ms.validate += spent.validate;
-    result.ms.refine += spent.refine;
-    result.ms.total += spent.total;
+    addTimes(spent, &result.ms);
   }
+  // The total includes the search along the normals, which no stage time counts.
+  result.ms.total = std::max(
+      result.ms.total,
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   if (!result.ellipses.empty()) {
-    // Found in the window of a coasting track: the track goes on. Found by the full search
+    // Found about a coasting track's prediction: the track goes on. Found by the full search
     // after misses: a new track, to be confirmed by the next frame.
-    beforeLast_ = missed_ == 0 || fromWindow_ ? last_ : std::nullopt;
+    beforeLast_ = missed_ == 0 || answeredBy_ != TrackSearch::Full ? last_ : std::nullopt;
     last_ = result.ellipses.front().ellipse;
     missed_ = 0;
   } else {

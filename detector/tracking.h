@@ -1,6 +1,7 @@
-// Ring mode over a video: search first around where the ring is predicted (the last two rings,
-// when they agree, extrapolated at constant velocity and scale rate; else the last ring where
-// it was, for a few frames after a miss), and the full frame only when it is not there.
+// Ring mode over a video: search first where the ring is predicted (the last two rings, when
+// they agree, extrapolated at constant velocity and scale rate; else the last ring where it was,
+// for a few frames after a miss): along the predicted ellipse's normals, then by detection in a
+// window about it, and the full frame only when neither finds it.
 #pragma once
 
 #include <optional>
@@ -9,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "detector/detector.h"
+#include "detector/profile_search.h"
 
 namespace dockring {
 
@@ -24,14 +26,32 @@ struct TrackingOptions {
   // Every this many frames the full frame is searched anyway: a track that locked onto a smaller
   // ellipse (a marker in the hatch) is corrected within that many frames.
   int fullSearchEvery = 15;
-  // After the ring was missed, its last place is still searched first for this many frames
-  // (blur, a glint), the window growing by a quarter each frame. Off by default: on the bundled
-  // clip a coasting track lost 2.4 points of found rate to the hatch marker (86.3 % against
-  // 88.7 % in full search), though it halves the time on clips that lose the ring often.
-  int coastFrames = 0;
+  // The search along the normals reaches this share of the predicted semi-major axis either
+  // side of the prediction (plus minProfileRange pixels): room for the motion model's error.
+  double profileRangeShare = 0.1;
+  int minProfileRange = 4;
+  // After the ring was missed, its last place is still searched along the normals for this many
+  // frames (blur, a glint, a frame without it), the reach growing by half each frame; only a
+  // fresh track also tries the window, which could lock a coasting track onto the hatch marker.
+  int coastFrames = 2;
+  // A confirmed track that both searches about the prediction missed waits this many frames
+  // before the full frame is searched (0: the same frame). A frame without the ring (a glint,
+  // heavy blur) then costs only the cheap searches; a ring that jumped is found a frame later.
+  int missesBeforeFullSearch = 1;
+  ProfileSearchOptions profile;
 
   std::string Check() const;
 };
+
+// How the last track() found its answer (or, with none, the last search it tried).
+enum class TrackSearch {
+  Full,     // the whole frame
+  Window,   // detection in the predicted window
+  Profile,  // along the predicted ellipse's normals
+};
+
+// "full", "window" or "profile", as the detections lines name the search.
+const char* trackSearchName(TrackSearch search);
 
 class RingTracker {
  public:
@@ -46,18 +66,26 @@ class RingTracker {
   // Forgets the past (a cut in the video, a new source).
   void reset();
 
-  // The window the last track() searched first, empty when it went straight to the full frame,
-  // and whether the answer came from it.
+  // The window the last track() searched by detection, empty when it tried none, and what gave
+  // the answer.
   const cv::Rect& lastWindow() const { return window_; }
-  bool answeredFromWindow() const { return fromWindow_; }
+  TrackSearch answeredBy() const { return answeredBy_; }
+  // True when the answer came from the prediction: the window or the normals.
+  bool answeredFromWindow() const { return answeredBy_ != TrackSearch::Full; }
 
-  // The detector of the last search; its arcs() are in that search's coordinates (the window's
-  // when answeredFromWindow()).
+  // The arcs behind the last answer, in full-frame coordinates once shifted by arcsOffset(): the
+  // detector's arcs, or the points found along the normals as four arcs, one per quarter.
+  const ArcSet& arcs() const;
+  cv::Point arcsOffset() const;
+
+  // The detector of the last detection (full frame or window).
   const EllipseDetector& detector() const { return detector_; }
 
  private:
   std::optional<Ellipse> predictRing() const;
   std::optional<cv::Rect> predictWindow(const Ellipse& predicted, cv::Size frame) const;
+  bool searchProfile(const cv::Mat& frame, const Ellipse& predicted, Detection* result);
+  bool searchWindow(const cv::Mat& frame, const Ellipse& predicted, Detection* result);
 
   EllipseDetector detector_;
   TrackingOptions options_;
@@ -65,7 +93,8 @@ class RingTracker {
       beforeLast_;  // the last ring found, and the one in the frame before
   int missed_ = 0;  // frames since last_
   cv::Rect window_;
-  bool fromWindow_ = false;
+  TrackSearch answeredBy_ = TrackSearch::Full;
+  ProfileScratch profileScratch_;
   int sinceFullSearch_ = 0;
 };
 

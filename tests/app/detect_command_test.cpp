@@ -85,7 +85,7 @@ TEST_CASE("detect --track treats the images as a sequence and says where it sear
   const auto j = lines(out.str());
   REQUIRE(j.size() == 3);
   CHECK(j[0]["search"] == "full");
-  CHECK(j[2]["search"] == "window");
+  CHECK(j[2]["search"] == "profile");
   CHECK(j[2]["ellipses"].size() == 1);
   args.all = true;
   CHECK(dockring::runDetect(args, out, err) == 2);

@@ -12,7 +12,7 @@ TEST_CASE("bench times every stage and the baselines per size, and reports the r
   frames.push_back(dockring::test::ellipseImage({200, 100}, {100, 50, 30, 20, 0}, 30, 200));
   dockring::BenchOptions o;
   o.repetitions = 2;
-  const auto times = dockring::timeFrames(frames, o);
+  const auto times = dockring::timeFrames(frames, {}, o);
   REQUIRE(times.size() == 4);
   const auto summary = dockring::summarizeBySize(times);
   REQUIRE(summary.size() == 2);
@@ -40,7 +40,7 @@ TEST_CASE("with many image sizes bench summarizes all frames together") {
   }
   dockring::BenchOptions o;
   o.repetitions = 1;
-  const auto summary = dockring::summarizeBySize(dockring::timeFrames(frames, o));
+  const auto summary = dockring::summarizeBySize(dockring::timeFrames(frames, {}, o));
   REQUIRE(summary.size() == 1);
   CHECK(summary[0].frames == 8);
   CHECK(dockring::benchMarkdown(summary, o).find("all sizes (8 frames)") != std::string::npos);

@@ -7,6 +7,7 @@ add_executable(detector_tests
   ellipse_geometry_test.cpp
   grouping_test.cpp
   hostile_input_test.cpp
+  profile_search_test.cpp
   refinement_test.cpp
   selection_test.cpp
   tracking_test.cpp

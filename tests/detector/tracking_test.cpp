@@ -18,79 +18,124 @@ cv::Mat ringFrame(const Ellipse& inner) {
 }
 }  // namespace
 
-TEST_CASE("the tracker searches the predicted window and falls back when the ring jumps or goes") {
+using dockring::TrackSearch;
+
+TEST_CASE(
+    "the tracker follows the prediction along its normals, and falls back when the ring "
+    "jumps or goes") {
   dockring::RingTracker tracker;
   Ellipse ring{200, 200, 50, 40, 0.3};
-  // A smooth approach: after two agreeing frames the window answers.
+  // A smooth approach: after two agreeing frames the search along the normals answers.
   for (int i = 0; i < 6; ++i) {
     const auto d = tracker.track(ringFrame(ring));
     REQUIRE(d.ellipses.size() == 1);
     CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
-    if (i == 2) {
-      CHECK(tracker.answeredFromWindow());
-      CHECK(tracker.lastWindow().area() < 640 * 480 / 2);
-      CHECK(tracker.lastWindow().contains(cv::Point(int(ring.x), int(ring.y))));
-    }
+    CHECK(tracker.answeredBy() == (i < 2 ? TrackSearch::Full : TrackSearch::Profile));
     ring.x += 6;
     ring.a *= 1.03;
     ring.b *= 1.03;
   }
-  // The ring jumps across the frame: the window misses, the full frame finds it.
+  // The ring jumps across the frame: the searches about the prediction miss and that frame has
+  // no answer (missesBeforeFullSearch); the next frame's full search finds it.
   tracker.track(ringFrame(ring));
   ring.x = 480;
   ring.y = 330;
   auto d = tracker.track(ringFrame(ring));
-  CHECK_FALSE(tracker.answeredFromWindow());
+  CHECK(d.ellipses.empty());
+  CHECK(tracker.answeredBy() == TrackSearch::Window);
+  d = tracker.track(ringFrame(ring));
+  CHECK(tracker.answeredBy() == TrackSearch::Full);
   REQUIRE(d.ellipses.size() == 1);
   CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
-  // The ring vanishes: nothing, then the next frames search the full frame.
-  d = tracker.track(cv::Mat(480, 640, CV_8UC1, cv::Scalar(70)));
+  // The ring vanishes for three frames, more than coastFrames: the first is searched about the
+  // prediction only, the next in full too, and when it is back the full search finds it.
+  for (int i = 0; i < 3; ++i) tracker.track(ringFrame(ring));
+  const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(70));
+  d = tracker.track(blank);
   CHECK(d.ellipses.empty());
+  CHECK(tracker.answeredBy() != TrackSearch::Full);
+  d = tracker.track(blank);
+  CHECK(d.ellipses.empty());
+  CHECK(tracker.answeredBy() == TrackSearch::Full);
+  tracker.track(blank);
   d = tracker.track(ringFrame(ring));
-  CHECK_FALSE(tracker.answeredFromWindow());
-  CHECK(tracker.lastWindow().area() == 0);
+  CHECK(tracker.answeredBy() == TrackSearch::Full);
   REQUIRE(d.ellipses.size() == 1);
 }
 
-TEST_CASE("a confirmed track coasts over a few missed frames, then gives up") {
+TEST_CASE("with missesBeforeFullSearch 0 the frame the ring jumps in is searched in full") {
   dockring::TrackingOptions o;
-  o.coastFrames = 2;
+  o.missesBeforeFullSearch = 0;
   dockring::RingTracker tracker({}, o);
+  Ellipse ring{200, 200, 50, 40, 0.3};
+  for (int i = 0; i < 4; ++i) tracker.track(ringFrame(ring));
+  REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
+  ring.x = 480;
+  ring.y = 330;
+  const auto d = tracker.track(ringFrame(ring));
+  CHECK(tracker.answeredBy() == TrackSearch::Full);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
+}
+
+TEST_CASE("a confirmed track coasts over a missed frame along the normals") {
+  dockring::RingTracker tracker;
   const Ellipse ring{300, 220, 60, 45, 0.2};
   const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(70));
   for (int i = 0; i < 3; ++i) tracker.track(ringFrame(ring));
-  REQUIRE(tracker.answeredFromWindow());
-  // Two frames without the ring: each still searched in a (growing) window first.
-  tracker.track(blank);
-  const int firstMiss = tracker.lastWindow().area();
-  CHECK(firstMiss > 0);
-  tracker.track(blank);
-  CHECK(tracker.lastWindow().area() > firstMiss);
-  // Back where it was: the window finds it and the track goes on.
-  auto d = tracker.track(ringFrame(ring));
-  CHECK(tracker.answeredFromWindow());
+  REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
+  // One frame without the ring: no answer, no full search, no window (a coasting track could
+  // lock onto the hatch marker there).
+  auto d = tracker.track(blank);
+  CHECK(d.ellipses.empty());
+  CHECK(tracker.answeredBy() == TrackSearch::Window);
+  // Back where it was: the search along the normals finds it and the track goes on.
+  d = tracker.track(ringFrame(ring));
+  CHECK(tracker.answeredBy() == TrackSearch::Profile);
   REQUIRE(d.ellipses.size() == 1);
   CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
   d = tracker.track(ringFrame(ring));
-  CHECK(tracker.answeredFromWindow());
-  // Three misses, more than coast_frames: the next frame goes straight to the full search.
-  for (int i = 0; i < 3; ++i) tracker.track(blank);
-  d = tracker.track(ringFrame(ring));
-  CHECK(tracker.lastWindow().area() == 0);
-  CHECK_FALSE(tracker.answeredFromWindow());
-  REQUIRE(d.ellipses.size() == 1);
+  CHECK(tracker.answeredBy() == TrackSearch::Profile);
 }
 
-TEST_CASE("a window answer is in full-frame coordinates and matches the full search") {
+TEST_CASE("an answer along the normals matches the full search and brings its points as arcs") {
   dockring::RingTracker tracker;
   dockring::EllipseDetector full;
   const Ellipse ring{400, 260, 70, 55, 1.0};
   const cv::Mat frame = ringFrame(ring);
   for (int i = 0; i < 3; ++i) tracker.track(frame);
   const auto tracked = tracker.track(frame);
-  REQUIRE(tracker.answeredFromWindow());
+  REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
+  CHECK(tracker.lastWindow().area() == 0);
   const auto reference = full.detect(frame, dockring::DetectMode::Ring);
   REQUIRE(tracked.ellipses.size() == 1);
+  REQUIRE(reference.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(tracked.ellipses[0].ellipse, reference.ellipses[0].ellipse) > 0.98);
+  CHECK(tracker.arcsOffset() == cv::Point());
+  REQUIRE(tracker.arcs().arcs.size() == 4);
+  for (int k : tracked.ellipses[0].arcs) CHECK(tracker.arcs().arcs[k].size() > 10);
+  CHECK(std::string(dockring::trackSearchName(tracker.answeredBy())) == "profile");
+}
+
+TEST_CASE("a partly hidden ring is found in the predicted window, in full-frame coordinates") {
+  dockring::RingTracker tracker;
+  dockring::EllipseDetector full;
+  const Ellipse ring{300, 240, 90, 70, 0.5};
+  for (int i = 0; i < 3; ++i) tracker.track(ringFrame(ring));
+  REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
+  // A panel hides the ring's left 40 %: too little perimeter for the normals' support test,
+  // enough arcs for detection.
+  cv::Mat hidden = ringFrame(ring);
+  cv::rectangle(hidden, cv::Point(0, 0), cv::Point(int(ring.x - 0.45 * ring.a), 479),
+                cv::Scalar(70), cv::FILLED);
+  const auto tracked = tracker.track(hidden);
+  REQUIRE(tracker.answeredBy() == TrackSearch::Window);
+  CHECK(tracker.lastWindow().area() < 640 * 480 / 2);
+  CHECK(tracker.lastWindow().contains(cv::Point(int(ring.x), int(ring.y))));
+  CHECK(tracker.arcsOffset() == tracker.lastWindow().tl());
+  REQUIRE(tracked.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(tracked.ellipses[0].ellipse, ring) > 0.95);
+  const auto reference = full.detect(hidden, dockring::DetectMode::Ring);
   REQUIRE(reference.ellipses.size() == 1);
   CHECK(dockring::ellipseIoU(tracked.ellipses[0].ellipse, reference.ellipses[0].ellipse) > 0.98);
 }
@@ -103,5 +148,11 @@ TEST_CASE("TrackingOptions::Check names bad fields") {
   o = {};
   o.coastFrames = -1;
   CHECK(o.Check().find("coast_frames") != std::string::npos);
+  o = {};
+  o.missesBeforeFullSearch = -1;
+  CHECK(o.Check().find("misses_before_full_search") != std::string::npos);
+  o = {};
+  o.profile.minContrast = 0;
+  CHECK(o.Check().find("profile_search.min_contrast") != std::string::npos);
   CHECK_THROWS_AS(dockring::RingTracker({}, o), std::invalid_argument);
 }

@@ -1,0 +1,57 @@
+// Tracking's fast path: when the ring's place is predicted to within a few pixels, its boundary
+// is looked for along the predicted ellipse's normals, one short intensity profile per perimeter
+// sample, and refitted. That reads a few thousand pixels where edge detection over a window reads
+// every one of them, and it needs no arcs: an ellipse only partly seen still gets its points.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "detector/arcs.h"
+#include "detector/ellipse_fit.h"
+#include "detector/selection.h"
+#include "detector/validation.h"
+
+namespace dockring {
+
+struct ProfileSearchOptions {
+  // Perimeter samples are about this many pixels apart (24 to 512 samples an ellipse).
+  double sampleSpacing = 3.0;
+  // Smallest rise of intensity across the boundary, I(s + 1) - I(s - 1) in gray levels, that
+  // counts as an edge: about Canny's low threshold (60 on the Sobel scale) over four.
+  double minContrast = 12.0;
+  // The refit is accepted when at least this share of the samples inside the image found an edge
+  // within T_d of it (the detector's two-arc candidates need 0.8 of perimeter support).
+  double minSupport = 0.75;
+  // ... and at least this share of the samples lies inside the image.
+  double minInsideShare = 0.5;
+  // The final search runs this many pixels either side of the first refit.
+  int refineRange = 3;
+
+  std::string Check() const;
+};
+
+// Buffers kept between frames: after warm-up a search allocates nothing.
+struct ProfileScratch {
+  std::vector<Eigen::Vector2d> points;  // edge points found, sub-pixel
+  std::vector<Eigen::Vector2d> kept;    // the inliers of a fit
+  std::vector<uint8_t> quadrant;        // the perimeter quarter of each point (ArcQuadrant)
+  std::vector<float> profile;           // intensities along one normal
+  ArcSet arcs;                          // the final points as four arcs, one per quarter
+};
+
+// Image of the ring's inner boundary near `predicted`: along each normal, out to `range` pixels
+// either side, the strongest edge of `polarity` in `image` (8-bit gray, BGR or BGRA; any other
+// type returns false), an outlier-trimmed direct fit to those edges, then the same search
+// options.refineRange pixels about that fit. True, with `out` filled (support and tight support
+// are the shares of samples within T_d and T_d / 2 of the final fit), when the fit is an
+// acceptable ellipse by `fit` with options.minSupport; scratch->arcs holds its points.
+bool searchAlongNormals(const cv::Mat& image, const Ellipse& predicted, Polarity polarity,
+                        double range, const ProfileSearchOptions& options, const FitOptions& fit,
+                        const ValidationOptions& validation, ProfileScratch* scratch,
+                        DetectedEllipse* out);
+
+}  // namespace dockring
