@@ -128,6 +128,18 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
   return accepted;
 }
 
+bool EllipseDetector::inOneCandidate(int arc1, int arc2) const {
+  for (const DetectedEllipse& c : candidates_) {
+    bool has1 = false, has2 = false;
+    for (int k = 0; k < c.arcCount; ++k) {
+      has1 = has1 || c.arcs[k] == arc1;
+      has2 = has2 || c.arcs[k] == arc2;
+    }
+    if (has1 && has2) return true;
+  }
+  return false;
+}
+
 void EllipseDetector::evaluateCandidates(StageTimes* ms) {
   for (const ArcTriplet& triplet : triplets_) evaluateGroup(triplet.arcs, 3, ms);
   // Two-arc groups reach ellipses that occlusion or small size left with fewer quarters.
@@ -135,6 +147,8 @@ void EllipseDetector::evaluateCandidates(StageTimes* ms) {
   for (const auto& pairs : groupingScratch_.pairs) {
     for (const ArcPair& p : pairs) {
       if (budget-- <= 0) return;
+      // Both arcs already in one accepted candidate: the pair would refit that ellipse.
+      if (inOneCandidate(p.first, p.second)) continue;
       const int ids[2] = {p.first, p.second};
       evaluateGroup(ids, 2, ms);
     }

@@ -77,6 +77,8 @@ class EllipseDetector {
   // Fits, validates and keeps one group of arcs; true when it became a candidate.
   bool evaluateGroup(const int* ids, int count, StageTimes* ms);
   void evaluateCandidates(StageTimes* ms);
+  // True when an accepted candidate was grouped from both arcs.
+  bool inOneCandidate(int arc1, int arc2) const;
 
   DetectorOptions options_;
   DetectMode mode_ = DetectMode::Ring;  // of the detect() in progress
