@@ -163,6 +163,7 @@ bool searchAlongNormals(const cv::Mat& image, const Ellipse& predicted, Polarity
                         DetectedEllipse* out) {
   if (image.depth() != CV_8U || image.channels() == 2 || image.channels() > 4) return false;
   if (image.cols < 8 || image.rows < 8 || !isProperEllipse(predicted)) return false;
+  scratch->support = 0;
   const LumaSampler luma(image);
   const int wide = std::max(options.refineRange, static_cast<int>(std::ceil(range)));
   Ellipse first;
@@ -188,6 +189,7 @@ bool searchAlongNormals(const cv::Mat& image, const Ellipse& predicted, Polarity
     tight += d <= 0.5 * validation.inlierDistance;
   }
   const double support = static_cast<double>(within) / counts.inside;
+  scratch->support = support;
   if (support < options.minSupport) return false;
   out->ellipse = final;
   out->polarity = polarity;

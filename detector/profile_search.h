@@ -41,6 +41,7 @@ struct ProfileScratch {
   std::vector<uint8_t> quadrant;        // the perimeter quarter of each point (ArcQuadrant)
   std::vector<float> profile;           // intensities along one normal
   ArcSet arcs;                          // the final points as four arcs, one per quarter
+  double support = 0;  // the last search's support, accepted or not (0 when no fit was made)
 };
 
 // Image of the ring's inner boundary near `predicted`: along each normal, out to `range` pixels
@@ -49,6 +50,7 @@ struct ProfileScratch {
 // options.refineRange pixels about that fit. True, with `out` filled (support and tight support
 // are the shares of samples within T_d and T_d / 2 of the final fit), when the fit is an
 // acceptable ellipse by `fit` with options.minSupport; scratch->arcs holds its points.
+// scratch->support says how near a miss came: a ring partly hidden still backs part of the fit.
 bool searchAlongNormals(const cv::Mat& image, const Ellipse& predicted, Polarity polarity,
                         double range, const ProfileSearchOptions& options, const FitOptions& fit,
                         const ValidationOptions& validation, ProfileScratch* scratch,

@@ -31,6 +31,8 @@ std::string TrackingOptions::Check() const {
   if (!(profileRangeShare >= 0 && profileRangeShare <= 1))
     return "tracking.profile_range_share must be in [0, 1]";
   if (minProfileRange < 1) return "tracking.min_profile_range must be >= 1";
+  if (!(minWindowSupport >= 0 && minWindowSupport <= 1))
+    return "tracking.min_window_support must be in [0, 1]";
   if (missesBeforeFullSearch < 0) return "tracking.misses_before_full_search must be >= 0";
   return profile.Check();
 }
@@ -164,7 +166,7 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
     answeredBy_ = TrackSearch::Profile;
     found = searchProfile(frame, *predicted, &result);
     // A coasting track does not try the window: see TrackingOptions::coastFrames.
-    if (!found && missed_ == 0) {
+    if (!found && missed_ == 0 && profileScratch_.support >= options_.minWindowSupport) {
       answeredBy_ = TrackSearch::Window;
       found = searchWindow(frame, *predicted, &result);
     }

@@ -39,6 +39,9 @@ struct TrackingOptions {
   // heavy blur) then costs only the cheap searches; a ring that jumped is found a frame later.
   int missesBeforeFullSearch = 1;
   ProfileSearchOptions profile;
+  // The window is searched only when the normals backed at least this share of their fit: a
+  // ring partly hidden does, a frame without the ring (most misses) does not.
+  double minWindowSupport = 0.3;
 
   std::string Check() const;
 };

@@ -115,6 +115,24 @@ TEST_CASE("a ring mostly outside the frame is not answered") {
   CHECK_FALSE(search(img, ring, 6, &found));
 }
 
+TEST_CASE("a ring partly hidden is not answered, but its support says it was near") {
+  const Ellipse ring{240, 180, 80, 60, 0.3};
+  cv::Mat img = ringImage(ring, 4);
+  // Half the ring behind a panel of the background's gray.
+  cv::rectangle(img, cv::Point(0, 0), cv::Point(240, 359), cv::Scalar(70), cv::FILLED);
+  dockring::ProfileScratch scratch;
+  DetectedEllipse found;
+  CHECK_FALSE(dockring::searchAlongNormals(img, ring, Polarity::DarkInside, 6, {}, {}, {},
+                                           &scratch, &found));
+  CHECK(scratch.support > 0.35);
+  CHECK(scratch.support < 0.75);
+  cv::Mat blank(360, 480, CV_8UC1, cv::Scalar(70));
+  dockring::test::addNoise(blank, 4, 9);
+  CHECK_FALSE(dockring::searchAlongNormals(blank, ring, Polarity::DarkInside, 6, {}, {}, {},
+                                           &scratch, &found));
+  CHECK(scratch.support < 0.3);
+}
+
 TEST_CASE("ProfileSearchOptions::Check names bad fields") {
   dockring::ProfileSearchOptions o;
   CHECK(o.Check().empty());

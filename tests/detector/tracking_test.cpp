@@ -35,14 +35,15 @@ TEST_CASE(
     ring.a *= 1.03;
     ring.b *= 1.03;
   }
-  // The ring jumps across the frame: the searches about the prediction miss and that frame has
-  // no answer (missesBeforeFullSearch); the next frame's full search finds it.
+  // The ring jumps across the frame: nothing backs the prediction, so no window is tried and
+  // that frame has no answer (missesBeforeFullSearch); the next frame's full search finds it.
   tracker.track(ringFrame(ring));
   ring.x = 480;
   ring.y = 330;
   auto d = tracker.track(ringFrame(ring));
   CHECK(d.ellipses.empty());
-  CHECK(tracker.answeredBy() == TrackSearch::Window);
+  CHECK(tracker.answeredBy() == TrackSearch::Profile);
+  CHECK(tracker.lastWindow().area() == 0);
   d = tracker.track(ringFrame(ring));
   CHECK(tracker.answeredBy() == TrackSearch::Full);
   REQUIRE(d.ellipses.size() == 1);
@@ -84,11 +85,11 @@ TEST_CASE("a confirmed track coasts over a missed frame along the normals") {
   const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(70));
   for (int i = 0; i < 3; ++i) tracker.track(ringFrame(ring));
   REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
-  // One frame without the ring: no answer, no full search, no window (a coasting track could
-  // lock onto the hatch marker there).
+  // One frame without the ring: no answer, and neither the window nor the full frame searched.
   auto d = tracker.track(blank);
   CHECK(d.ellipses.empty());
-  CHECK(tracker.answeredBy() == TrackSearch::Window);
+  CHECK(tracker.answeredBy() == TrackSearch::Profile);
+  CHECK(tracker.lastWindow().area() == 0);
   // Back where it was: the search along the normals finds it and the track goes on.
   d = tracker.track(ringFrame(ring));
   CHECK(tracker.answeredBy() == TrackSearch::Profile);
@@ -151,6 +152,9 @@ TEST_CASE("TrackingOptions::Check names bad fields") {
   o = {};
   o.missesBeforeFullSearch = -1;
   CHECK(o.Check().find("misses_before_full_search") != std::string::npos);
+  o = {};
+  o.minWindowSupport = 1.5;
+  CHECK(o.Check().find("min_window_support") != std::string::npos);
   o = {};
   o.profile.minContrast = 0;
   CHECK(o.Check().find("profile_search.min_contrast") != std::string::npos);
