@@ -114,17 +114,21 @@ DOCKRING_VECTOR_CLONES void cannyFromDerivatives(const cv::Mat& dx, const cv::Ma
   // The border rows by memset: setTo would allocate for its scalar.
   std::memset(out->magnitude.ptr<int>(0), 0, sizeof(int) * (w + 2));
   std::memset(out->magnitude.ptr<int>(h + 1), 0, sizeof(int) * (w + 2));
-  for (int y = 0; y < h; ++y) {
-    const short* gx = dx.ptr<short>(y);
-    const short* gy = dy.ptr<short>(y);
-    int* m = out->magnitude.ptr<int>(y + 1);
-    m[0] = m[w + 1] = 0;
-    for (int x = 0; x < w; ++x) m[x + 1] = gx[x] * gx[x] + gy[x] * gy[x];
-  }
   // Squared magnitudes are integers: v > t^2 exactly when v > floor(t^2).
   const int lowSq = static_cast<int>(std::min(std::floor(low * low), 2147483647.0));
   const int highSq = static_cast<int>(std::min(std::floor(high * high), 2147483647.0));
   // Marks: 0 no edge, 1 candidate, 2 edge. Written into out->edges, made 0/255 at the end.
+  // First every pixel above the low threshold is a candidate (a vectorised pass with the
+  // magnitude), so the suppression below visits only those, eight marks read at a time.
+  for (int y = 0; y < h; ++y) {
+    const short* gx = dx.ptr<short>(y);
+    const short* gy = dy.ptr<short>(y);
+    int* m = out->magnitude.ptr<int>(y + 1);
+    uchar* mark = out->edges.ptr<uchar>(y);
+    m[0] = m[w + 1] = 0;
+    for (int x = 0; x < w; ++x) m[x + 1] = gx[x] * gx[x] + gy[x] * gy[x];
+    for (int x = 0; x < w; ++x) mark[x] = m[x + 1] > lowSq;
+  }
   std::vector<int>& stack = out->stack;
   stack.clear();
   // tan(22.5 deg) in 15-bit fixed point: |dy| < t|dx| is "horizontal gradient".
@@ -134,19 +138,8 @@ DOCKRING_VECTOR_CLONES void cannyFromDerivatives(const cv::Mat& dx, const cv::Ma
     const short* gy = dy.ptr<short>(y);
     const int* m = out->magnitude.ptr<int>(y + 1) + 1;
     uchar* mark = out->edges.ptr<uchar>(y);
-    std::memset(mark, 0, w);
-    for (int x = 0; x < w; ++x) {
-      // Most of a frame is below the low threshold: skip eight such pixels at a time.
-      if ((x & 7) == 0 && x + 8 <= w) {
-        bool any = false;
-        for (int k = 0; k < 8; ++k) any |= m[x + k] > lowSq;
-        if (!any) {
-          x += 7;
-          continue;
-        }
-      }
+    auto suppress = [&](int x) {
       const int v = m[x];
-      if (v <= lowSq) continue;
       const int ax = std::abs(gx[x]), ay = std::abs(gy[x]);
       int before, after;  // the two neighbours across the edge
       if ((ay << 15) < kTan22 * ax) {
@@ -159,13 +152,26 @@ DOCKRING_VECTOR_CLONES void cannyFromDerivatives(const cv::Mat& dx, const cv::Ma
         before = m[x - stride + 1], after = m[x + stride - 1];
       }
       // Strict on one side only: a plateau two pixels wide keeps one of them.
-      if (!(v > before && v >= after)) continue;
-      if (v > highSq) {
+      if (!(v > before && v >= after)) {
+        mark[x] = 0;
+      } else if (v > highSq) {
         mark[x] = 2;
         stack.push_back(y * w + x);
-      } else {
-        mark[x] = 1;
       }
+    };
+    int x = 0;
+    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "mark k of a word is its byte k");
+    for (; x + 8 <= w; x += 8) {
+      uint64_t word;
+      std::memcpy(&word, mark + x, sizeof word);
+      while (word != 0) {
+        const int k = __builtin_ctzll(word) >> 3;
+        word &= ~(uint64_t{0xFF} << (8 * k));
+        suppress(x + k);
+      }
+    }
+    for (; x < w; ++x) {
+      if (mark[x]) suppress(x);
     }
   }
   cv::Mat& marks = out->edges;
