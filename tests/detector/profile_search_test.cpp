@@ -122,8 +122,8 @@ TEST_CASE("a ring partly hidden is not answered, but its support says it was nea
   cv::rectangle(img, cv::Point(0, 0), cv::Point(240, 359), cv::Scalar(70), cv::FILLED);
   dockring::ProfileScratch scratch;
   DetectedEllipse found;
-  CHECK_FALSE(dockring::searchAlongNormals(img, ring, Polarity::DarkInside, 6, {}, {}, {},
-                                           &scratch, &found));
+  CHECK_FALSE(dockring::searchAlongNormals(img, ring, Polarity::DarkInside, 6, {}, {}, {}, &scratch,
+                                           &found));
   CHECK(scratch.support > 0.35);
   CHECK(scratch.support < 0.75);
   cv::Mat blank(360, 480, CV_8UC1, cv::Scalar(70));
