@@ -193,7 +193,8 @@ int main(int argc, char** argv) {
       ->required();
   annotate->add_option("--config", annotateArgs.config, "JSON file of detector options");
   annotate->add_flag("--no-track", annotateArgs.noTrack, "Search the full frame every frame");
-  annotate->add_flag("!--progress", annotateArgs.progressBar, "No progress bar, plain lines only");
+  annotate->add_flag("--no-progress{false}", annotateArgs.progressBar,
+                     "No progress bar, plain lines only");
 
   bool headless = false;
   app.add_flag("--headless", headless,

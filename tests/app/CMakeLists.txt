@@ -1,5 +1,6 @@
 add_executable(app_tests
   ../catch_main.cpp
+  annotate_command_test.cpp
   config_file_test.cpp
   detect_command_test.cpp
   eval_command_test.cpp
@@ -29,6 +30,11 @@ add_test(NAME cli_default_headless COMMAND dockring --headless)
 set_tests_properties(cli_default_headless PROPERTIES
   ENVIRONMENT "DOCKRING_RECORDINGS=${CMAKE_CURRENT_BINARY_DIR}/recordings"
   PASS_REGULAR_EXPRESSION "180 frames, ring found in")
+add_test(NAME cli_annotate_no_progress
+  COMMAND dockring annotate --no-progress --out ${CMAKE_CURRENT_BINARY_DIR}/cli_annotate
+  no_such_video.mp4)
+set_tests_properties(cli_annotate_no_progress PROPERTIES
+  PASS_REGULAR_EXPRESSION "no_such_video.mp4: no such file")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/recordings)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/recordings/approach.mp4
   ${CMAKE_CURRENT_BINARY_DIR}/recordings/approach.mp4 COPY_ON_ERROR SYMBOLIC)
