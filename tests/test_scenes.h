@@ -42,6 +42,19 @@ inline void addNoise(cv::Mat& img, double sigma, int seed) {
   f.convertTo(img, img.type());
 }
 
+// The docking ring as the tracker sees it: a dark hatch (25) inside the ring's bright face (190,
+// 1.3x the inner ellipse) on a mid-gray background (70), with noise of `sigma` from `seed`.
+inline cv::Mat ringScene(cv::Size size, const Ellipse& inner, double sigma, int seed) {
+  cv::Mat img(size, CV_8UC1, cv::Scalar(70));
+  Ellipse face = inner;
+  face.a *= 1.3;
+  face.b *= 1.3;
+  fillEllipse(img, face, 190);
+  fillEllipse(img, inner, 25);
+  addNoise(img, sigma, seed);
+  return img;
+}
+
 // A random ellipse inside a frame of `size`, semi-axes in [minB, maxA], b/a >= minRatio.
 inline Ellipse randomEllipse(std::mt19937& rng, cv::Size size, double minB, double maxA,
                              double minRatio) {

@@ -54,8 +54,7 @@ TEST_CASE("annotate refuses an output folder it cannot write and an empty list",
   CHECK(dockring::runAnnotate(args, &stop, out, err) == 2);
 }
 
-TEST_CASE("the progress line shows the bar, the count, the rate and the time left",
-          "[annotate]") {
+TEST_CASE("the progress line shows the bar, the count, the rate and the time left", "[annotate]") {
   const std::string line = dockring::progressLine("a.mp4", 150, 300, 50.0, 10);
   CHECK(line.find("a.mp4") != std::string::npos);
   CHECK(line.find("[#####.....]") != std::string::npos);

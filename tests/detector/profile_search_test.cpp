@@ -11,16 +11,8 @@ using dockring::Polarity;
 
 namespace {
 
-// The ring as the tracker sees it: a dark hatch inside a bright face, on a mid-gray background.
 cv::Mat ringImage(const Ellipse& inner, int seed) {
-  cv::Mat img(360, 480, CV_8UC1, cv::Scalar(70));
-  Ellipse face = inner;
-  face.a *= 1.3;
-  face.b *= 1.3;
-  dockring::test::fillEllipse(img, face, 190);
-  dockring::test::fillEllipse(img, inner, 25);
-  dockring::test::addNoise(img, 4, seed);
-  return img;
+  return dockring::test::ringScene({480, 360}, inner, 4, seed);
 }
 
 bool search(const cv::Mat& img, const Ellipse& predicted, double range, DetectedEllipse* out,

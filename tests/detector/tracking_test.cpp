@@ -7,14 +7,7 @@ using dockring::Ellipse;
 
 namespace {
 cv::Mat ringFrame(const Ellipse& inner) {
-  cv::Mat img(480, 640, CV_8UC1, cv::Scalar(70));
-  Ellipse face = inner;
-  face.a *= 1.3;
-  face.b *= 1.3;
-  dockring::test::fillEllipse(img, face, 190);
-  dockring::test::fillEllipse(img, inner, 25);
-  dockring::test::addNoise(img, 3, 11);
-  return img;
+  return dockring::test::ringScene({640, 480}, inner, 3, 11);
 }
 }  // namespace
 
