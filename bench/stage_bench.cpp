@@ -216,8 +216,8 @@ std::string benchMarkdown(const std::vector<SizeSummary>& summary, const BenchOp
       md << buf;
       const double n = std::max(1, s.frames);
       std::snprintf(buf, sizeof buf,
-                    "tracking answered along the normals %.1f %%, in a window %.1f %%, by the "
-                    "full frame %.1f %%\n",
+                    "tracking's last search of a frame: along the normals %.1f %%, a window "
+                    "%.1f %%, the full frame %.1f %%\n",
                     100.0 * s.searches[2] / n, 100.0 * s.searches[1] / n,
                     100.0 * s.searches[0] / n);
       md << buf;

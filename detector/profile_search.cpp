@@ -43,6 +43,22 @@ class LumaSampler {
   int channels_;
 };
 
+constexpr int kMaxSamples = 512;
+// Reach of the first search at most, pixels: a prediction further off is better left to detection.
+constexpr int kMaxRange = 64;
+
+// Every buffer at the size the largest search needs, once: no frame allocates after the first.
+void reserveOnce(ProfileScratch* s) {
+  if (s->points.capacity() >= kMaxSamples) return;
+  s->points.reserve(kMaxSamples);
+  s->kept.reserve(kMaxSamples);
+  s->quadrant.reserve(kMaxSamples);
+  s->residuals.reserve(kMaxSamples);
+  s->arcs.points.reserve(kMaxSamples);
+  s->arcs.arcs.reserve(4);
+  s->profile.reserve(2 * kMaxRange + 3);
+}
+
 struct SearchCounts {
   int samples = 0;  // perimeter samples taken
   int inside = 0;   // of them, with the whole profile inside the image
@@ -63,7 +79,8 @@ SearchCounts searchEdges(const LumaSampler& luma, cv::Size size, const Ellipse& 
   s->points.clear();
   s->quadrant.clear();
   SearchCounts counts;
-  counts.samples = std::clamp(static_cast<int>(ellipsePerimeter(e) / o.sampleSpacing), 24, 512);
+  counts.samples =
+      std::clamp(static_cast<int>(ellipsePerimeter(e) / o.sampleSpacing), 24, kMaxSamples);
   const int length = 2 * range + 3;  // s = -range - 1 ... range + 1
   s->profile.resize(length);
   const double maxX = size.width - 1.001, maxY = size.height - 1.001;
@@ -106,11 +123,11 @@ SearchCounts searchEdges(const LumaSampler& luma, cv::Size size, const Ellipse& 
 bool fitTrimmed(ProfileScratch* s, double inlierDistance, Ellipse* out) {
   if (!fitEllipseDirect(s->points, out)) return false;
   const EllipseFrame frame(*out);
-  s->profile.clear();  // reused for the residuals
+  std::vector<float>& residuals = s->residuals;
+  residuals.clear();
   for (const Eigen::Vector2d& p : s->points) {
-    s->profile.push_back(static_cast<float>(std::abs(frame.rayDistance(p.x(), p.y()))));
+    residuals.push_back(static_cast<float>(std::abs(frame.rayDistance(p.x(), p.y()))));
   }
-  std::vector<float>& residuals = s->profile;
   const size_t middle = residuals.size() / 2;
   std::nth_element(residuals.begin(), residuals.begin() + middle, residuals.end());
   const double limit = std::max(inlierDistance, 3.0 * residuals[middle]);
@@ -164,8 +181,9 @@ bool searchAlongNormals(const cv::Mat& image, const Ellipse& predicted, Polarity
   if (image.depth() != CV_8U || image.channels() == 2 || image.channels() > 4) return false;
   if (image.cols < 8 || image.rows < 8 || !isProperEllipse(predicted)) return false;
   scratch->support = 0;
+  reserveOnce(scratch);
   const LumaSampler luma(image);
-  const int wide = std::max(options.refineRange, static_cast<int>(std::ceil(range)));
+  const int wide = std::clamp(static_cast<int>(std::ceil(range)), options.refineRange, kMaxRange);
   Ellipse first;
   searchEdges(luma, image.size(), predicted, polarity, wide, options, scratch);
   if (!fitTrimmed(scratch, validation.inlierDistance, &first) ||

@@ -40,13 +40,14 @@ struct ProfileScratch {
   std::vector<Eigen::Vector2d> kept;    // the inliers of a fit
   std::vector<uint8_t> quadrant;        // the perimeter quarter of each point (ArcQuadrant)
   std::vector<float> profile;           // intensities along one normal
+  std::vector<float> residuals;         // |ray distance| of each point to a fit
   ArcSet arcs;                          // the final points as four arcs, one per quarter
   double support = 0;  // the last search's support, accepted or not (0 when no fit was made)
 };
 
 // Image of the ring's inner boundary near `predicted`: along each normal, out to `range` pixels
-// either side, the strongest edge of `polarity` in `image` (8-bit gray, BGR or BGRA; any other
-// type returns false), an outlier-trimmed direct fit to those edges, then the same search
+// either side (at most 64), the strongest edge of `polarity` in `image` (8-bit gray, BGR or BGRA;
+// any other type returns false), an outlier-trimmed direct fit to those edges, then the same search
 // options.refineRange pixels about that fit. True, with `out` filled (support and tight support
 // are the shares of samples within T_d and T_d / 2 of the final fit), when the fit is an
 // acceptable ellipse by `fit` with options.minSupport; scratch->arcs holds its points.

@@ -75,8 +75,7 @@ std::optional<cv::Rect> RingTracker::predictWindow(const Ellipse& p, cv::Size fr
   // Half extents of the ellipse's bounding box.
   const double ca = std::cos(p.angleRad), sa = std::sin(p.angleRad);
   const double hx = std::hypot(p.a * ca, p.b * sa), hy = std::hypot(p.a * sa, p.b * ca);
-  // A coasting prediction is less sure each frame: a wider window.
-  const double scale = options_.roiScale * (1.0 + 0.25 * missed_);
+  const double scale = options_.roiScale;
   const double halfW = std::max(scale * hx, options_.minRoiSide / 2.0);
   const double halfH = std::max(scale * hy, options_.minRoiSide / 2.0);
   const cv::Rect window = cv::Rect(cv::Point(static_cast<int>(std::floor(p.x - halfW)),
