@@ -176,8 +176,13 @@ bool Mp4Sink::drain() {
     if (e.packet->duration == 0) e.packet->duration = 1;  // one frame, in the codec's time base
     av_packet_rescale_ts(e.packet, e.codec->time_base, e.stream->time_base);
     e.packet->stream_index = e.stream->index;
+    const bool key = (e.packet->flags & AV_PKT_FLAG_KEY) != 0;
     rc = av_interleaved_write_frame(e.format, e.packet);
     if (rc < 0) return failed("writing", rc);
+    // A key frame closes the fragment before it: out of the 32 KB write buffer and into the file
+    // now, so a kill loses at most the open fragment and a full disk is reported at that frame,
+    // not a dozen frames later.
+    if (key) avio_flush(e.format->pb);
   }
   if (e.format->pb->error < 0) return failed("writing", e.format->pb->error);
   return true;
