@@ -9,6 +9,13 @@ namespace dockring {
 
 namespace {
 
+// A key as a message shows it: control characters escaped, so the message stays one line.
+std::string shown(const std::string& key) {
+  const std::string quoted =
+      nlohmann::json(key).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return quoted.substr(1, quoted.size() - 2);
+}
+
 using FieldRef = std::variant<int*, double*, bool*>;
 struct Field {
   const char* section;
@@ -90,12 +97,12 @@ std::string applyConfig(const nlohmann::json& config, DetectorOptions* options) 
     const nlohmann::json& keys = sectionItem.value();
     const bool known = std::any_of(fields.begin(), fields.end(),
                                    [&](const Field& f) { return section == f.section; });
-    if (!known) return "unknown section '" + section + "'";
-    if (!keys.is_object()) return "section '" + section + "' must be an object";
+    if (!known) return "unknown section '" + shown(section) + "'";
+    if (!keys.is_object()) return "section '" + shown(section) + "' must be an object";
     for (const auto& keyItem : keys.items()) {
       const std::string& key = keyItem.key();
       const nlohmann::json& value = keyItem.value();
-      const std::string name = section + "." + key;
+      const std::string name = shown(section) + "." + shown(key);
       auto it = std::find_if(fields.begin(), fields.end(),
                              [&](const Field& f) { return section == f.section && key == f.key; });
       if (it == fields.end()) return "unknown key '" + name + "'";

@@ -41,3 +41,12 @@ TEST_CASE("a config file that is missing or not JSON is refused with its path") 
   CHECK(problem.find(path) != std::string::npos);
   CHECK(problem.find("not valid JSON") != std::string::npos);
 }
+
+TEST_CASE("a key with a newline is named escaped, in one line (found by config_fuzz)") {
+  dockring::DetectorOptions o;
+  const std::string problem =
+      dockring::applyConfig(nlohmann::json::parse(R"({"arcs": {"e\nd": 1}})"), &o);
+  CHECK(problem == "unknown key 'arcs.e\\nd'");
+  CHECK(dockring::applyConfig(nlohmann::json::parse(R"({"a\tb": {}})"), &o) ==
+        "unknown section 'a\\tb'");
+}
