@@ -75,9 +75,8 @@ std::optional<cv::Rect> RingTracker::predictWindow(const Ellipse& p, cv::Size fr
   // Half extents of the ellipse's bounding box.
   const double ca = std::cos(p.angleRad), sa = std::sin(p.angleRad);
   const double hx = std::hypot(p.a * ca, p.b * sa), hy = std::hypot(p.a * sa, p.b * ca);
-  const double scale = options_.roiScale;
-  const double halfW = std::max(scale * hx, options_.minRoiSide / 2.0);
-  const double halfH = std::max(scale * hy, options_.minRoiSide / 2.0);
+  const double halfW = std::max(options_.roiScale * hx, options_.minRoiSide / 2.0);
+  const double halfH = std::max(options_.roiScale * hy, options_.minRoiSide / 2.0);
   const cv::Rect window = cv::Rect(cv::Point(static_cast<int>(std::floor(p.x - halfW)),
                                              static_cast<int>(std::floor(p.y - halfH))),
                                    cv::Point(static_cast<int>(std::ceil(p.x + halfW)),
@@ -87,6 +86,10 @@ std::optional<cv::Rect> RingTracker::predictWindow(const Ellipse& p, cv::Size fr
     return std::nullopt;
   }
   return window;
+}
+
+bool RingTracker::sizeAgrees(double a, double predictedA) const {
+  return std::abs(std::log(a / predictedA)) <= std::log(options_.maxSizeChange);
 }
 
 const char* trackSearchName(TrackSearch search) {
@@ -117,7 +120,7 @@ bool RingTracker::searchProfile(const cv::Mat& frame, const Ellipse& p, Detectio
   const DetectorOptions& d = detector_.options();
   if (!searchAlongNormals(frame, p, Polarity::DarkInside, range, options_.profile, d.fit,
                           d.validation, &profileScratch_, &found) ||
-      std::abs(std::log(found.ellipse.a / p.a)) > std::log(options_.maxSizeChange) ||
+      !sizeAgrees(found.ellipse.a, p.a) ||
       std::hypot(found.ellipse.x - p.x, found.ellipse.y - p.y) > range) {
     result->ellipses.clear();
     return false;
@@ -138,8 +141,7 @@ bool RingTracker::searchWindow(const cv::Mat& frame, const Ellipse& p, Detection
   }
   // Only the predicted ring counts: a smaller ellipse inside the window (a marker in the
   // hatch) must not capture the track.
-  if (!result->ellipses.empty() &&
-      std::abs(std::log(result->ellipses[0].ellipse.a / p.a)) < std::log(options_.maxSizeChange)) {
+  if (!result->ellipses.empty() && sizeAgrees(result->ellipses[0].ellipse.a, p.a)) {
     return true;
   }
   result->ellipses.clear();

@@ -87,6 +87,8 @@ class RingTracker {
  private:
   std::optional<Ellipse> predictRing() const;
   std::optional<cv::Rect> predictWindow(const Ellipse& predicted, cv::Size frame) const;
+  // True when semi-axis `a` is within maxSizeChange of the prediction's.
+  bool sizeAgrees(double a, double predictedA) const;
   bool searchProfile(const cv::Mat& frame, const Ellipse& predicted, Detection* result);
   bool searchWindow(const cv::Mat& frame, const Ellipse& predicted, Detection* result);
 
