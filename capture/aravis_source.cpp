@@ -2,7 +2,12 @@
 
 #include <arv.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
 #include <cstring>
+#include <filesystem>
 #include <thread>
 
 #include <opencv2/imgproc.hpp>
@@ -38,6 +43,33 @@ int bayerCode(uint32_t format) {
       return cv::COLOR_BayerRG2BGR;
   }
   return -1;
+}
+
+// Sets the receive buffer of this process's UDP socket bound to `port` to `bytes`; false when
+// no such socket is open. Aravis sizes its stream socket only when the first frame's first
+// packet arrives, too late for that frame: a host busy at that moment overflows the default
+// buffer (net.core.rmem_default, about 90 packets) during the first burst.
+bool setUdpReceiveBuffer(uint16_t port, int bytes) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc/self/fd", ec)) {
+    int fd = -1;
+    try {
+      fd = std::stoi(entry.path().filename().string());
+    } catch (const std::exception&) {
+      continue;
+    }
+    int type = 0;
+    socklen_t typeLength = sizeof type;
+    sockaddr_in address{};
+    socklen_t addressLength = sizeof address;
+    if (getsockopt(fd, SOL_SOCKET, SO_TYPE, &type, &typeLength) != 0 || type != SOCK_DGRAM ||
+        getsockname(fd, reinterpret_cast<sockaddr*>(&address), &addressLength) != 0 ||
+        address.sin_family != AF_INET || ntohs(address.sin_port) != port) {
+      continue;
+    }
+    return setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof bytes) == 0;
+  }
+  return false;
 }
 
 }  // namespace
@@ -165,28 +197,42 @@ bool AravisSource::startStream(int buffers, std::string* error) {
     stream_ = nullptr;
     return false;
   }
-  if (ARV_IS_GV_STREAM(stream_)) {
-    g_object_set(stream_, "socket-buffer", ARV_GV_STREAM_SOCKET_BUFFER_AUTO, nullptr);
-  }
   const gint payload = arv_camera_get_payload(camera_, &gerror);
   if (takeError(&gerror, &message)) {
     *error = "cannot read the payload size (" + message + ")";
     return false;
   }
+  if (ARV_IS_GV_STREAM(stream_)) {
+    // Room for a few frames, not Aravis' automatic one: a camera may send two frames back to
+    // back (Aravis' fake camera does at acquisition start), and a host busy for a frame's time
+    // must not drop the packets. The kernel caps it at net.core.rmem_max.
+    const gint socketBytes = static_cast<gint>(std::min<int64_t>(int64_t{4} * payload, 64 << 20));
+    g_object_set(stream_, "socket-buffer", ARV_GV_STREAM_SOCKET_BUFFER_FIXED, "socket-buffer-size",
+                 socketBytes, nullptr);
+    if (!setUdpReceiveBuffer(arv_gv_stream_get_port(ARV_GV_STREAM(stream_)), socketBytes))
+      notes_.push_back("stream socket left at the system's default size until the first frame");
+  }
   payloadBytes_ = static_cast<size_t>(payload);
   for (int i = 0; i < buffers; ++i)
     arv_stream_push_buffer(stream_, arv_buffer_new(payload, nullptr));
+  return true;
+}
+
+bool AravisSource::startAcquisition(std::string* error) {
+  GError* gerror = nullptr;
+  std::string message;
   arv_camera_start_acquisition(camera_, &gerror);
   if (takeError(&gerror, &message)) {
     *error = "cannot start acquisition (" + message + ")";
     return false;
   }
+  acquiring_ = true;
   lastFrameAt_ = std::chrono::steady_clock::now();
   return true;
 }
 
 AravisSource::~AravisSource() {
-  if (camera_ != nullptr && stream_ != nullptr) {
+  if (acquiring_) {
     GError* gerror = nullptr;
     arv_camera_stop_acquisition(camera_, &gerror);
     g_clear_error(&gerror);
@@ -214,6 +260,8 @@ std::string AravisSource::statistics() const {
 ReadStatus AravisSource::read(Frame* frame) {
   frame->image.release();
   if (controlLost_) return fail("camera lost (control channel lost: unplugged or powered off)");
+  std::string why;
+  if (!acquiring_ && !startAcquisition(&why)) return fail(why);
   ArvBuffer* buffer = arv_stream_timeout_pop_buffer(stream_, 500 * 1000);
   const auto now = std::chrono::steady_clock::now();
   if (buffer == nullptr) {
@@ -231,7 +279,6 @@ ReadStatus AravisSource::read(Frame* frame) {
     // Aravis' fake camera leaves the received size at 0 when a test's fill pattern drew the
     // frame; the buffer is ours, allocated at the payload size.
     if (size == 0) size = payloadBytes_;
-    std::string why;
     cv::Mat image = aravisPixelsToMat(data, size, arv_buffer_get_image_width(buffer),
                                       arv_buffer_get_image_height(buffer),
                                       arv_buffer_get_image_pixel_format(buffer), &why);

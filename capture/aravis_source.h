@@ -23,7 +23,9 @@ struct AravisStreamStats {
 class AravisSource : public FrameSource {
  public:
   // Opens the camera `id` (as `dockring devices` or arv-tool list it; "Fake_1" is Aravis'
-  // in-process fake camera), applies the options and starts acquisition.
+  // in-process fake camera), applies the options and readies the stream; acquisition starts
+  // at the first read, so the first frame does not arrive while the rest of the run is still
+  // being set up (a GigE frame is a burst of packets that a busy host's socket drops).
   static std::unique_ptr<AravisSource> open(const std::string& id, const SourceOptions& options,
                                             std::string* error);
   ~AravisSource() override;
@@ -42,6 +44,7 @@ class AravisSource : public FrameSource {
   AravisSource() = default;
   bool configure(const SourceOptions& options, std::string* error);
   bool startStream(int buffers, std::string* error);
+  bool startAcquisition(std::string* error);
 
   ArvCamera* camera_ = nullptr;
   ArvStream* stream_ = nullptr;
@@ -50,6 +53,7 @@ class AravisSource : public FrameSource {
   size_t payloadBytes_ = 0;  // size of each stream buffer
   double timeoutSeconds_ = 5;
   bool gigE_ = false;
+  bool acquiring_ = false;
   bool haveLastId_ = false;
   uint64_t lastId_ = 0;
   uint64_t lastTimestampNs_ = 0;
