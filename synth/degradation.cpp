@@ -57,13 +57,18 @@ void applyDegradation(const Degradation& d, uint32_t noiseSeed, cv::Mat* image) 
     cv::filter2D(*image, *image, -1, kernel);
   }
   if (d.noiseSigma > 0) {
-    cv::Mat noise(image->size(), CV_32FC3);
+    // A row at a time: whole-frame float copies are 11 MB each at 1280x720, and a live run's
+    // memory peak is what they would set. The RNG draws in the same order, so the noise is the
+    // same as one fill of the whole frame.
     cv::RNG rng(noiseSeed);
-    rng.fill(noise, cv::RNG::NORMAL, 0, d.noiseSigma);
-    cv::Mat f;
-    image->convertTo(f, CV_32FC3);
-    f += noise;
-    f.convertTo(*image, CV_8UC3);
+    cv::Mat noise(1, image->cols, CV_32FC(image->channels()));
+    cv::Mat row;
+    for (int y = 0; y < image->rows; ++y) {
+      rng.fill(noise, cv::RNG::NORMAL, 0, d.noiseSigma);
+      image->row(y).convertTo(row, noise.type());
+      row += noise;
+      row.convertTo(image->row(y), image->type());
+    }
   }
   if (d.jpegQuality > 0) {
     std::vector<uchar> bytes;

@@ -41,3 +41,21 @@ TEST_CASE("noise of the stated sigma and an arm are applied") {
   CHECK(arm.at<cv::Vec3b>(120, 80)[0] < 110);
   CHECK(arm.at<cv::Vec3b>(20, 300)[0] == 128);
 }
+
+TEST_CASE("the noise, added a row at a time, is one whole-frame draw of the seed's RNG") {
+  // The synth sets' figures depend on it: the frames of a seed stay what they were.
+  cv::Mat image(90, 121, CV_8UC3);
+  cv::randu(image, 0, 256);
+  dockring::Degradation d;
+  d.noiseSigma = 4;
+  cv::Mat rowwise = image.clone();
+  dockring::applyDegradation(d, 9, &rowwise);
+  cv::Mat noise(image.size(), CV_32FC3), whole;
+  cv::RNG rng(9);
+  rng.fill(noise, cv::RNG::NORMAL, 0, d.noiseSigma);
+  image.convertTo(whole, CV_32FC3);
+  whole += noise;
+  whole.convertTo(whole, CV_8UC3);
+  CHECK(cv::countNonZero(rowwise.reshape(1) != whole.reshape(1)) == 0);
+  CHECK(cv::countNonZero(rowwise.reshape(1) != image.reshape(1)) > static_cast<int>(image.total()));
+}
