@@ -179,6 +179,12 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
     const StageTimes spent = result.ms;
     detector_.detect(frame, DetectMode::Ring, &result);
     addTimes(spent, &result.ms);
+    // The periodic full search missing a confirmed track (a blurred or faint frame) does not end
+    // it: the normals may still find the ring where it was predicted.
+    if (result.ellipses.empty() && predicted && refresh) {
+      answeredBy_ = TrackSearch::Profile;
+      searchProfile(frame, *predicted, &result);
+    }
   }
   // The total includes the search along the normals, which no stage time counts.
   result.ms.total = std::max(

@@ -72,6 +72,34 @@ TEST_CASE("with missesBeforeFullSearch 0 the frame the ring jumps in is searched
   CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
 }
 
+TEST_CASE(
+    "a refresh frame whose full search misses a confirmed track is answered along the normals") {
+  dockring::TrackingOptions o;
+  o.fullSearchEvery = 4;
+  dockring::RingTracker tracker({}, o);
+  Ellipse ring{200, 200, 50, 40, 0.3};
+  for (int i = 0; i < 5; ++i) {
+    tracker.track(ringFrame(ring));
+    REQUIRE(tracker.answeredBy() == (i < 2 ? TrackSearch::Full : TrackSearch::Profile));
+  }
+  // A faint frame: its edges stay under Canny's high threshold, so the full search finds
+  // nothing, while the rise across the boundary is above the normals' contrast.
+  cv::Mat faint(480, 640, CV_8UC1, cv::Scalar(80));
+  Ellipse face = ring;
+  face.a *= 1.3;
+  face.b *= 1.3;
+  dockring::test::fillEllipse(faint, face, 108);
+  dockring::test::fillEllipse(faint, ring, 80);
+  REQUIRE(dockring::EllipseDetector().detect(faint, dockring::DetectMode::Ring).ellipses.empty());
+  const auto d = tracker.track(faint);
+  CHECK(tracker.answeredBy() == TrackSearch::Profile);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
+  // Without a track to follow, the same frame has no answer.
+  dockring::RingTracker fresh({}, o);
+  CHECK(fresh.track(faint).ellipses.empty());
+}
+
 TEST_CASE("a confirmed track coasts over a missed frame along the normals") {
   dockring::RingTracker tracker;
   const Ellipse ring{300, 220, 60, 45, 0.2};
