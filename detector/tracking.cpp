@@ -46,6 +46,7 @@ RingTracker::RingTracker(const DetectorOptions& detector, const TrackingOptions&
 void RingTracker::reset() {
   last_.reset();
   beforeLast_.reset();
+  gap_ = 1;
   missed_ = 0;
   sinceFullSearch_ = 0;
 }
@@ -61,10 +62,10 @@ std::optional<Ellipse> RingTracker::predictRing() const {
   }
   Ellipse p = *last_;
   if (missed_ == 0) {
-    // Constant velocity and constant scale rate, the growth clamped against outliers.
-    p.x += last_->x - beforeLast_->x;
-    p.y += last_->y - beforeLast_->y;
-    const double growth = std::clamp(last_->a / beforeLast_->a, 0.8, 1.25);
+    // Constant velocity and constant scale rate per frame, the growth clamped against outliers.
+    p.x += (last_->x - beforeLast_->x) / gap_;
+    p.y += (last_->y - beforeLast_->y) / gap_;
+    const double growth = std::clamp(std::pow(last_->a / beforeLast_->a, 1.0 / gap_), 0.8, 1.25);
     p.a *= growth;
     p.b *= growth;
   }
@@ -194,6 +195,7 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
     // Found about a coasting track's prediction: the track goes on. Found by the full search
     // after misses: a new track, to be confirmed by the next frame.
     beforeLast_ = missed_ == 0 || answeredBy_ != TrackSearch::Full ? last_ : std::nullopt;
+    gap_ = missed_ + 1;
     last_ = result.ellipses.front().ellipse;
     missed_ = 0;
   } else {

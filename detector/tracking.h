@@ -81,11 +81,14 @@ class RingTracker {
   const ArcSet& arcs() const;
   cv::Point arcsOffset() const;
 
+  // Where the next frame's ring is expected: a confirmed track's constant-velocity and
+  // constant-growth step per frame, or where it was while the track coasts; none without one.
+  std::optional<Ellipse> predictRing() const;
+
   // The detector of the last detection (full frame or window).
   const EllipseDetector& detector() const { return detector_; }
 
  private:
-  std::optional<Ellipse> predictRing() const;
   std::optional<cv::Rect> predictWindow(const Ellipse& predicted, cv::Size frame) const;
   // True when semi-axis `a` is within maxSizeChange of the prediction's.
   bool sizeAgrees(double a, double predictedA) const;
@@ -94,8 +97,10 @@ class RingTracker {
 
   EllipseDetector detector_;
   TrackingOptions options_;
-  std::optional<Ellipse> last_,
-      beforeLast_;  // the last ring found, and the one in the frame before
+  // The last ring found, and the one found before it, `gap_` frames earlier (more than one when
+  // the track coasted over missed frames).
+  std::optional<Ellipse> last_, beforeLast_;
+  int gap_ = 1;
   int missed_ = 0;  // frames since last_
   cv::Rect window_;
   TrackSearch answeredBy_ = TrackSearch::Full;

@@ -120,6 +120,23 @@ TEST_CASE("a confirmed track coasts over a missed frame along the normals") {
   CHECK(tracker.answeredBy() == TrackSearch::Profile);
 }
 
+TEST_CASE("after a missed frame the velocity is per frame, not per answer") {
+  dockring::RingTracker tracker;
+  Ellipse ring{200, 220, 60, 45, 0.2};
+  const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(70));
+  for (int i = 0; i < 4; ++i, ring.x += 5) tracker.track(ringFrame(ring));
+  tracker.track(blank);
+  ring.x += 5;
+  // Found 10 px from the ring two frames back: 5 px a frame.
+  const auto d = tracker.track(ringFrame(ring));
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(tracker.answeredBy() == TrackSearch::Profile);
+  const auto next = tracker.predictRing();
+  REQUIRE(next);
+  CHECK(next->x == Approx(d.ellipses[0].ellipse.x + 5).margin(0.5));
+  CHECK(next->a == Approx(d.ellipses[0].ellipse.a).margin(0.5));
+}
+
 TEST_CASE("an answer along the normals matches the full search and brings its points as arcs") {
   dockring::RingTracker tracker;
   dockring::EllipseDetector full;
