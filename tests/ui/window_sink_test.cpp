@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <regex>
 
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -74,12 +73,12 @@ Screenshot screenshot(const std::string& display) {
   Screenshot s;
   const std::string geometry = capture(
       "DISPLAY=" + display + " xdotool search --name '^dockring' getwindowgeometry 2>/dev/null");
-  std::smatch m;
-  const std::regex position("Position: (-?[0-9]+),(-?[0-9]+)"), size("Geometry: ([0-9]+)x([0-9]+)");
-  if (std::regex_search(geometry, m, position))
-    s.window.x = std::stoi(m[1]), s.window.y = std::stoi(m[2]);
-  if (std::regex_search(geometry, m, size))
-    s.window.width = std::stoi(m[1]), s.window.height = std::stoi(m[2]);
+  // xdotool prints "  Position: X,Y (screen: 0)" and "  Geometry: WxH".
+  const size_t position = geometry.find("Position: "), size = geometry.find("Geometry: ");
+  if (position != std::string::npos)
+    std::sscanf(geometry.c_str() + position, "Position: %d,%d", &s.window.x, &s.window.y);
+  if (size != std::string::npos)
+    std::sscanf(geometry.c_str() + size, "Geometry: %dx%d", &s.window.width, &s.window.height);
   const std::string path = (kDir / "shot.png").string();
   std::system(("import -display " + display + " -window root " + path + " 2>/dev/null").c_str());
   s.image = cv::imread(path);
