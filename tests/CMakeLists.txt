@@ -4,7 +4,6 @@ set(DOCKRING_DATASETS_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets" CACHE PATH
 add_subdirectory(detector)
 add_subdirectory(eval)
 add_subdirectory(app)
-set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 add_subdirectory(synth)
 add_subdirectory(bench)
 add_subdirectory(capture)
