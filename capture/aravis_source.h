@@ -23,9 +23,9 @@ struct AravisStreamStats {
 class AravisSource : public FrameSource {
  public:
   // Opens the camera `id` (as `dockring devices` or arv-tool list it; "Fake_1" is Aravis'
-  // in-process fake camera), applies the options and readies the stream; acquisition starts
-  // at the first read, so the first frame does not arrive while the rest of the run is still
-  // being set up (a GigE frame is a burst of packets that a busy host's socket drops).
+  // in-process fake camera), applies the options and readies the stream (a GigE stream's
+  // socket sized for four frames). Acquisition starts at the first read, so the buffers do not
+  // fill with frames taken while the rest of the run is still being set up.
   static std::unique_ptr<AravisSource> open(const std::string& id, const SourceOptions& options,
                                             std::string* error);
   ~AravisSource() override;

@@ -18,8 +18,9 @@ target_link_libraries(capture_tests PRIVATE dockring_capture nlohmann_json::nloh
 target_include_directories(capture_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(capture_tests PRIVATE DOCKRING_BINARY="$<TARGET_FILE:dockring>")
 add_dependencies(capture_tests dockring)
-# The GigE fake cameras all listen on 127.0.0.1:3956: one at a time, and alone: with a sanitizer
-# build's tests loading both cores beside it, loopback lost a frame's packets past resending.
+# The GigE fake cameras all listen on 127.0.0.1:3956: one at a time, and alone, so other tests'
+# load does not add to the stream's (the lost first frames of stop 10's CI were the socket
+# buffer, sized by AravisSource::startStream now).
 catch_discover_tests(capture_tests TEST_SPEC "~[gige]")
 catch_discover_tests(capture_tests TEST_SPEC "[gige]" PROPERTIES RESOURCE_LOCK gige_loopback
                      RUN_SERIAL TRUE)
