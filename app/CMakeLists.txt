@@ -11,6 +11,7 @@ add_library(dockring_app STATIC
   pipeline.cpp
   render_session.cpp
   run_command.cpp
+  hard_synth_command.cpp
   synth_command.cpp
 )
 target_include_directories(dockring_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -60,6 +60,21 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"selection", "max_ellipses", &o.selection.maxEllipses},
       {"refinement", "enabled", &o.refinement.enabled},
       {"refinement", "iterations", &o.refinement.iterations},
+      {"visible", "enabled", &o.visible.enabled},
+      {"visible", "min_gap_share", &o.visible.minGapShare},
+      {"visible", "max_gaps", &o.visible.maxGaps},
+      {"visible", "crossing_reach", &o.visible.crossingReach},
+      {"visible", "crossing_cosine", &o.visible.crossingCosine},
+      {"visible", "min_visible_share", &o.visible.minVisibleShare},
+      {"visible", "min_support", &o.visible.minSupport},
+      {"visible", "min_support_two_arcs", &o.visible.minSupportTwoArcs},
+      {"second_look", "enabled", &o.secondLook.enabled},
+      {"second_look", "canny_low", &o.secondLook.cannyLow},
+      {"second_look", "canny_high", &o.secondLook.cannyHigh},
+      {"second_look", "noise_factor", &o.secondLook.noiseFactor},
+      {"second_look", "min_arc_length", &o.secondLook.minArcLength},
+      {"second_look", "small_ring_share", &o.secondLook.smallRingShare},
+      {"selection", "min_ring_semi_axis", &o.selection.minRingSemiAxis},
   };
 }
 

@@ -23,7 +23,9 @@ nlohmann::ordered_json ellipseToJson(const DetectedEllipse& d) {
           {"score", rounded(d.quality)},
           {"arc_score", rounded(d.arcScore)},
           {"support", rounded(d.support)},
-          {"polarity", d.polarity == Polarity::DarkInside ? "dark_inside" : "bright_inside"}};
+          {"polarity", d.polarity == Polarity::DarkInside ? "dark_inside" : "bright_inside"},
+          {"visible_share", rounded(d.visibleShare)},
+          {"second_look", d.secondLook}};
 }
 
 nlohmann::ordered_json detectionToJson(const std::string& image, int width, int height,

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "eval/condition_bins.h"
 #include "eval/dataset.h"
 #include "eval/detections_file.h"
 #include "eval/matching.h"
@@ -101,13 +102,19 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
     frames.push_back(f);
   }
   const SequenceMetrics m = summarizeSequence(frames);
+  const std::vector<BinCount> bins = binOutcomes(truth, frames);
+  // Only the hard yardstick's truth has conditions; a sequence's table would be the radius alone.
+  const bool binned = std::any_of(bins.begin(), bins.end(),
+                                  [](const BinCount& b) { return b.group != "radius"; });
   if (args.json) {
     auto j = sequenceMetricsToJson(m);
     j["mean_total_ms"] = mean(file.totalMs);
+    if (binned) j["bins"] = binsToJson(bins);
     out << j.dump() << "\n";
   } else {
     out << formatSequenceMetrics(m) << "mean detection time " << mean(file.totalMs)
         << " ms per frame (ms.total)\n";
+    if (binned) out << formatBins(bins);
   }
   if (!args.plot.empty()) {
     if (!plotSequence(frames, args.plot, &error)) {

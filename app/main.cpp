@@ -15,6 +15,7 @@
 #include "app/devices_command.h"
 #include "app/eval_command.h"
 #include "app/run_command.h"
+#include "app/hard_synth_command.h"
 #include "app/synth_command.h"
 #include "ui/overlay.h"
 
@@ -161,6 +162,10 @@ int main(int argc, char** argv) {
   synth->add_option("--negatives", synthArgs.approach.negatives, "Frames without the ring")
       ->check(CLI::NonNegativeNumber);
   synth->add_option("--mp4", synthArgs.mp4, "Also write the sequence as an H.264 MP4");
+  synth->add_option("--hard", synthArgs.hardRings,
+                    "The hard yardstick instead: this many ring stills, one condition each in "
+                    "turn, plus --negatives ring-free stills with hard distractors (mixed sizes)")
+      ->check(CLI::Range(1, 100000));
 
   dockring::BenchArgs benchArgs;
   auto* bench = app.add_subcommand("bench", "Time the stages beside cv::Canny and EDCircles");
@@ -226,6 +231,7 @@ int main(int argc, char** argv) {
       std::cerr << "dockring synth: --size " << synthSize << ": expected WxH, 16..8192 each\n";
       return 2;
     }
+    if (synthArgs.hardRings > 0) return dockring::runHardSynth(synthArgs, std::cout, std::cerr);
     if (synthArgs.approach.negatives > synthArgs.approach.frames) {
       std::cerr << "dockring synth: --negatives exceeds --frames\n";
       return 2;

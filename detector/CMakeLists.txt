@@ -11,6 +11,7 @@ add_library(dockring_detector
   selection.cpp
   tracking.cpp
   validation.cpp
+  visible_support.cpp
 )
 target_include_directories(dockring_detector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dockring_detector PUBLIC opencv_core opencv_imgproc Eigen3::Eigen)

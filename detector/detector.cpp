@@ -1,6 +1,8 @@
 #include "detector/detector.h"
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 
@@ -8,16 +10,41 @@ namespace dockring {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+
+// Candidates with less support along the whole perimeter are not worth the visible-part test:
+// half of it hidden and the rest 85 % backed is 0.43, and the early stop underestimates.
+constexpr double kVisiblePrefilter = 0.3;
+// Ring candidates backed along this share of the perimeter in the frame have no gap to explain.
+constexpr double kNothingToExplain = 0.95;
+
+// True when `outer` is larger than `inner` and holds its centre.
+bool encloses(const Ellipse& outer, const Ellipse& inner) {
+  return outer.a > inner.a && rayDistance(outer, Eigen::Vector2d(inner.x, inner.y)) > 0;
+}
+
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 }  // namespace
 
 std::string DetectorOptions::Check() const {
-  for (const std::string& problem : {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(),
-                                     validation.Check(), selection.Check(), refinement.Check()}) {
+  for (const std::string& problem :
+       {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
+        selection.Check(), refinement.Check(), visible.Check(), secondLook.Check()}) {
     if (!problem.empty()) return problem;
   }
+  return "";
+}
+
+std::string SecondLookOptions::Check() const {
+  if (!(cannyLow > 0 && cannyLow <= cannyHigh)) {
+    return "second_look.canny_low must be > 0 and <= second_look.canny_high";
+  }
+  if (!(noiseFactor >= 0)) return "second_look.noise_factor must be >= 0";
+  if (!(smallRingShare >= 0 && smallRingShare < 1)) {
+    return "second_look.small_ring_share must be in [0, 1)";
+  }
+  if (minArcLength < 3) return "second_look.min_arc_length must be >= 3";
   return "";
 }
 
@@ -51,41 +78,112 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
     throw std::length_error("frame too large (" + reason + ")");
   }
   mode_ = mode;
-
-  auto t = Clock::now();
-  detectEdges(image, options_.edges, &edges_);
-  result.ms.edges = msSince(t);
-
-  t = Clock::now();
   ArcOptions arcOptions = options_.arcs;
   arcOptions.keepBrightInside = arcOptions.keepBrightInside && mode == DetectMode::All;
-  extractArcs(edges_, arcOptions, &arcs_);
-  result.ms.arcs = msSince(t);
+  search(image, options_.edges, arcOptions, &result.ms);
+  select(&result);
 
-  t = Clock::now();
-  findTriplets(arcs_, options_.grouping, &groupingScratch_, &triplets_);
-  result.ms.grouping = msSince(t);
-
-  evaluateCandidates(&result.ms);
-
-  t = Clock::now();
-  keepDistinct(options_.selection, &candidates_, &polygonScratch_);
-  if (mode == DetectMode::Ring) {
-    const int ring = chooseRing(candidates_, options_.selection);
-    if (ring >= 0) result.ellipses.push_back(candidates_[ring]);
-  } else {
-    for (const auto& c : candidates_) {
-      if (c.support >= options_.selection.minSupportAll) result.ellipses.push_back(c);
+  const SecondLookOptions& look = options_.secondLook;
+  const double shortSide = std::min(image.cols, image.rows);
+  const bool small = !result.ellipses.empty() &&
+                     result.ellipses[0].ellipse.a < look.smallRingShare * shortSide;
+  if (mode == DetectMode::Ring && (result.ellipses.empty() || small) && look.enabled) {
+    // A small ring may be a marker inside a faint hatch: the second look may find the hatch.
+    const std::optional<DetectedEllipse> first =
+        result.ellipses.empty() ? std::nullopt : std::optional(result.ellipses[0]);
+    // Thresholds above the frame's noise: its median gradient magnitude, times a factor.
+    const double noise = look.noiseFactor * medianGradientMagnitude(edges_, &magnitudeScratch_);
+    EdgeOptions faint = options_.edges;
+    faint.cannyHigh = std::max(look.cannyHigh, noise);
+    faint.cannyLow = std::min(faint.cannyHigh, std::max(look.cannyLow, 0.45 * noise));
+    if (faint.cannyHigh < options_.edges.cannyHigh) {
+      arcOptions.minLength = std::min(arcOptions.minLength, look.minArcLength);
+      candidates_.clear();
+      result.ellipses.clear();
+      search(image, faint, arcOptions, &result.ms);
+      select(&result);
+      for (auto& e : result.ellipses) e.secondLook = true;
+      // The first look's ring stands unless the second one found a larger ring around it.
+      if (first && (result.ellipses.empty() || !encloses(result.ellipses[0].ellipse,
+                                                         first->ellipse))) {
+        result.ellipses.assign(1, *first);
+      }
     }
   }
-  result.ms.validate += msSince(t);
 
-  t = Clock::now();
+  auto t = Clock::now();
   for (auto& e : result.ellipses) {
     refineEllipse(edges_, options_.validation, options_.refinement, &refinePoints_, &e);
   }
   result.ms.refine = msSince(t);
   result.ms.total = msSince(start);
+}
+
+void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOptions,
+                             const ArcOptions& arcOptions, StageTimes* ms) {
+  auto t = Clock::now();
+  detectEdges(image, edgeOptions, &edges_);
+  ms->edges += msSince(t);
+
+  t = Clock::now();
+  extractArcs(edges_, arcOptions, &arcs_);
+  ms->arcs += msSince(t);
+
+  t = Clock::now();
+  findTriplets(arcs_, options_.grouping, &groupingScratch_, &triplets_);
+  ms->grouping += msSince(t);
+
+  evaluateCandidates(ms);
+}
+
+void EllipseDetector::select(Detection* result) {
+  const auto t = Clock::now();
+  keepDistinct(options_.selection, &candidates_, &polygonScratch_);
+  if (mode_ == DetectMode::Ring) {
+    const int ring = chooseRing(candidates_, options_.selection);
+    if (ring >= 0) result->ellipses.push_back(candidates_[ring]);
+  } else {
+    for (const auto& c : candidates_) {
+      if (c.support >= options_.selection.minSupportAll) result->ellipses.push_back(c);
+    }
+  }
+  result->ms.validate += msSince(t);
+}
+
+bool EllipseDetector::wholeSupported(const Ellipse& e, int count, DetectedEllipse* c) {
+  const double minSupport = count == 2                  ? options_.validation.minSupportTwoArcs
+                            : mode_ == DetectMode::Ring ? options_.selection.minSupportRing
+                                                        : options_.selection.minSupportAll;
+  const PerimeterSupport s =
+      perimeterSupport(edges_, e, c->polarity, options_.validation, minSupport);
+  c->support = s.support;
+  c->tightSupport = s.tightSupport;
+  return s.insideShare >= options_.validation.minInsideShare && s.support >= minSupport;
+}
+
+bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse* c) {
+  const VisibleSupportOptions& vo = options_.visible;
+  const PerimeterSupport s =
+      perimeterSupport(edges_, e, c->polarity, options_.validation, kVisiblePrefilter);
+  c->support = s.support;
+  c->tightSupport = s.tightSupport;
+  if (s.insideShare < options_.validation.minInsideShare || s.support < kVisiblePrefilter) {
+    return false;
+  }
+  // Backed nearly all round: no gap to explain.
+  if (s.support >= kNothingToExplain) return true;
+  // Otherwise judged on the part in view: a long gap counts against the candidate unless an
+  // occluder or the frame edge explains it (a crescent's or a partial circle's does not).
+  const VisibleSupport v =
+      visibleSupport(edges_, e, c->polarity, options_.validation, vo, &sampleStates_);
+  const double bar = count == 2 ? vo.minSupportTwoArcs : vo.minSupport;
+  if (v.visibleShare < vo.minVisibleShare || v.support < bar || v.explainedGaps > vo.maxGaps) {
+    return false;
+  }
+  c->tightSupport *= v.support / std::max(c->support, 1e-9);
+  c->support = v.support;
+  c->visibleShare = v.visibleShare;
+  return true;
 }
 
 bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
@@ -109,14 +207,10 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
   c.arcScore = arcScore(arcs_.points, ranges_, e, options_.validation.inlierDistance);
   bool accepted = false;
   if (c.arcScore > options_.validation.minArcScore) {
-    const double minSupport = count == 2                  ? options_.validation.minSupportTwoArcs
-                              : mode_ == DetectMode::Ring ? options_.selection.minSupportRing
-                                                          : options_.selection.minSupportAll;
-    const PerimeterSupport s =
-        perimeterSupport(edges_, e, c.polarity, options_.validation, minSupport);
-    if (s.insideShare >= options_.validation.minInsideShare && s.support >= minSupport) {
-      c.support = s.support;
-      c.tightSupport = s.tightSupport;
+    const bool supported = mode_ == DetectMode::Ring && options_.visible.enabled
+                               ? ringSupported(e, count, &c)
+                               : wholeSupported(e, count, &c);
+    if (supported) {
       c.quality = candidateQuality(c.arcScore, c.support, c.tightSupport);
       for (int k = 0; k < count; ++k) c.arcs[k] = ids[k];
       c.arcCount = count;

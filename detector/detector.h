@@ -15,6 +15,7 @@
 #include "detector/refinement.h"
 #include "detector/selection.h"
 #include "detector/validation.h"
+#include "detector/visible_support.h"
 
 namespace dockring {
 
@@ -31,6 +32,26 @@ enum class DetectMode {
   All,   // every ellipse of either polarity, best first
 };
 
+// Ring mode's second look at a frame where the first found no ring: edges at thresholds low
+// enough for a face and hatch 10 grey levels apart, and shorter arcs for rings a few pixels
+// across. Only frames without a ring pay for it.
+struct SecondLookOptions {
+  bool enabled = true;
+  // Canny thresholds of the second look (a step of 1 grey level gives magnitude 4)...
+  double cannyLow = 14.0;
+  double cannyHigh = 32.0;
+  // ... raised to this many times the frame's median gradient magnitude when that is higher,
+  // so sensor noise and texture stay below them.
+  double noiseFactor = 4.0;
+  // T_p of the second look.
+  int minArcLength = 7;
+  // Also taken when the first look's ring is smaller than this share of the frame's short
+  // side (it may be a marker inside a hatch too faint for the first look).
+  double smallRingShare = 0.05;
+
+  std::string Check() const;
+};
+
 struct DetectorOptions {
   EdgeOptions edges;
   ArcOptions arcs;
@@ -39,6 +60,8 @@ struct DetectorOptions {
   ValidationOptions validation;
   SelectionOptions selection;
   RefinementOptions refinement;
+  VisibleSupportOptions visible;
+  SecondLookOptions secondLook;
 
   // The first problem of any stage's options, or an empty string.
   std::string Check() const;
@@ -74,6 +97,15 @@ class EllipseDetector {
   const DetectorOptions& options() const { return options_; }
 
  private:
+  // Edges, arcs, grouping and candidates of one look at the frame.
+  void search(const cv::Mat& image, const EdgeOptions& edges, const ArcOptions& arcs,
+              StageTimes* ms);
+  // The ring or all ellipses of the distinct candidates into `result`.
+  void select(Detection* result);
+  // The support tests of a fitted group into `c`; true when it is supported: along the whole
+  // perimeter (all mode), or on the part in view with its gaps explained (ring mode).
+  bool wholeSupported(const Ellipse& e, int count, DetectedEllipse* c);
+  bool ringSupported(const Ellipse& e, int count, DetectedEllipse* c);
   // Fits, validates and keeps one group of arcs; true when it became a candidate.
   bool evaluateGroup(const int* ids, int count, StageTimes* ms);
   void evaluateCandidates(StageTimes* ms);
@@ -90,6 +122,8 @@ class EllipseDetector {
   std::vector<DetectedEllipse> candidates_;
   std::vector<Eigen::Vector2d> refinePoints_;
   PolygonScratch polygonScratch_;
+  std::vector<uint8_t> sampleStates_;
+  std::vector<int> magnitudeScratch_;
 };
 
 }  // namespace dockring

@@ -226,4 +226,19 @@ void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out)
   cannyFromDerivatives(out->dx, out->dy, options.cannyLow, options.cannyHigh, out);
 }
 
+double medianGradientMagnitude(const EdgeMap& edges, std::vector<int>* scratch) {
+  scratch->clear();
+  for (int y = 0; y < edges.dx.rows; y += 4) {
+    const short* dx = edges.dx.ptr<short>(y);
+    const short* dy = edges.dy.ptr<short>(y);
+    for (int x = 0; x < edges.dx.cols; x += 4) {
+      scratch->push_back(static_cast<int>(std::sqrt(double(dx[x]) * dx[x] + double(dy[x]) * dy[x])));
+    }
+  }
+  if (scratch->empty()) return 0.0;
+  auto mid = scratch->begin() + scratch->size() / 2;
+  std::nth_element(scratch->begin(), mid, scratch->end());
+  return *mid;
+}
+
 }  // namespace dockring

@@ -51,4 +51,9 @@ void viewInto(cv::Mat* storage, cv::Size size, int type, cv::Mat* view);
 // seen before allocates nothing.
 void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out);
 
+// The median L2 gradient magnitude of `edges`' derivatives over every 4th pixel of every 4th
+// row: on most frames flat surfaces dominate, so it measures noise and fine texture.
+// `scratch` is reused between calls.
+double medianGradientMagnitude(const EdgeMap& edges, std::vector<int>* scratch);
+
 }  // namespace dockring

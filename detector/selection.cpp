@@ -19,6 +19,7 @@ std::string SelectionOptions::Check() const {
     return "selection.ring_quality_margin must be in [0, 1]";
   }
   if (maxEllipses < 1) return "selection.max_ellipses must be >= 1";
+  if (!(minRingSemiAxis >= 0)) return "selection.min_ring_semi_axis must be >= 0";
   return "";
 }
 
@@ -69,7 +70,8 @@ void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>*
 int chooseRing(const std::vector<DetectedEllipse>& candidates, const SelectionOptions& options) {
   double bestQuality = -1.0;
   for (const auto& c : candidates) {
-    if (c.polarity == Polarity::DarkInside && c.support >= options.minSupportRing) {
+    if (c.polarity == Polarity::DarkInside && c.support >= options.minSupportRing &&
+        c.ellipse.a >= options.minRingSemiAxis) {
       bestQuality = std::max(bestQuality, c.quality);
     }
   }
@@ -77,6 +79,7 @@ int chooseRing(const std::vector<DetectedEllipse>& candidates, const SelectionOp
   for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
     const auto& c = candidates[i];
     if (c.polarity != Polarity::DarkInside || c.support < options.minSupportRing) continue;
+    if (c.ellipse.a < options.minRingSemiAxis) continue;
     if (c.quality < bestQuality - options.ringQualityMargin) continue;
     if (chosen < 0 ||
         c.ellipse.a * c.ellipse.b > candidates[chosen].ellipse.a * candidates[chosen].ellipse.b) {

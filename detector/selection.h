@@ -20,6 +20,9 @@ struct SelectionOptions {
   // Ring ranking: candidates within this quality of the best are ranked by size instead, since
   // the docking ring's inner boundary is the largest dark-inside ellipse around it.
   double ringQualityMargin = 0.15;
+  // Ring mode: smaller ellipses (semi-major axis, pixels) are never the ring; a bolt head or a
+  // speck of texture is that small, the smallest ring to find is 6 px.
+  double minRingSemiAxis = 5.0;
   // At most this many ellipses are reported in all-ellipses mode.
   int maxEllipses = 64;
 
@@ -34,6 +37,8 @@ struct DetectedEllipse {
   double support = 0.0;       // share of the perimeter backed by edge pixels
   double tightSupport = 0.0;  // the same with no search radius: separates fits 1 px apart
   double quality = 0.0;       // arcScore x (support + tightSupport) / 2: the ranking and the score
+  double visibleShare = 1.0;  // share of the perimeter in view (below 1: partly hidden)
+  bool secondLook = false;    // found by the low-contrast second look
   std::array<int, 4> arcs = {-1, -1, -1, -1};  // indices into the frame's ArcSet
   int arcCount = 0;
 };

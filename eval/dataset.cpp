@@ -76,6 +76,35 @@ std::vector<DatasetImage> loadDataset(DatasetKind kind, const std::string& dir,
   return set;
 }
 
+namespace {
+
+// The optional fields of a hard-yardstick line; a reason when one is malformed.
+std::string readYardstickFields(const nlohmann::json& j, TruthRecord* r) {
+  auto number = [&j](const char* key, std::optional<double>* out) -> bool {
+    if (!j.contains(key)) return true;
+    const auto& v = j.at(key);
+    if (!v.is_number() || !std::isfinite(v.get<double>())) return false;
+    *out = v.get<double>();
+    return true;
+  };
+  if (!number("visible_share", &r->visibleShare) || !number("contrast", &r->contrast) ||
+      !number("blur_sigma", &r->blurSigma) || !number("motion_px", &r->motionPx)) {
+    return "visible_share, contrast, blur_sigma and motion_px must be finite numbers";
+  }
+  if (j.contains("condition")) r->condition = j.at("condition").get<std::string>();
+  if (j.contains("negative")) r->negative = j.at("negative").get<std::string>();
+  if (j.contains("partner") && !j.at("partner").is_null()) {
+    const auto& e = j.at("partner");
+    const Ellipse el{e.at("x").get<double>(), e.at("y").get<double>(), e.at("a").get<double>(),
+                     e.at("b").get<double>(), e.at("angle").get<double>() * M_PI / 180.0};
+    if (!isProperEllipse(el)) return "the partner needs a finite centre and positive finite axes";
+    r->partner = canonicalEllipse(el);
+  }
+  return "";
+}
+
+}  // namespace
+
 std::vector<TruthRecord> parseTruthJsonl(std::istream& in, const std::string& name,
                                          std::string* error) {
   std::vector<TruthRecord> records;
@@ -93,6 +122,7 @@ std::vector<TruthRecord> parseTruthJsonl(std::istream& in, const std::string& na
             return "an ellipse needs a finite centre and positive finite axes";
           r.ellipse = canonicalEllipse(el);
         }
+        if (std::string problem = readYardstickFields(j, &r); !problem.empty()) return problem;
         records.push_back(std::move(r));
         return "";
       },

@@ -31,9 +31,18 @@ bool readGroundTruthText(const std::string& path, bool radians, std::vector<Elli
 bool parseGroundTruthText(std::istream& in, bool radians, std::vector<Ellipse>* out);
 
 // One line of a truth.jsonl: {"image": ..., "ellipse": {x, y, a, b, angle (degrees)} | null}.
+// The hard yardstick's lines (synth --hard) also say what made the frame hard; absent fields
+// stay empty.
 struct TruthRecord {
   std::string image;
   std::optional<Ellipse> ellipse;
+  std::optional<Ellipse> partner;      // the concentric boundary of opposite polarity
+  std::string condition;               // ring frames: clean, bar, blob, ..., band, saturated
+  std::string negative;                // ring-free frames: crescent, partial_circle, ...
+  std::optional<double> visibleShare;  // share of the boundary seen, 0..1
+  std::optional<double> contrast;      // grey levels across the boundary
+  std::optional<double> blurSigma;     // defocus sigma, pixels
+  std::optional<double> motionPx;      // motion blur length, pixels
 };
 
 // Reads a truth.jsonl file; sets `error` (naming the file and line) on failure.

@@ -2,6 +2,8 @@
 add_library(dockring_synth
   approach.cpp
   degradation.cpp
+  hard_render.cpp
+  hard_scene.cpp
   scene_renderer.cpp
   synth_sequence.cpp
 )

@@ -1,0 +1,119 @@
+#include "detector/visible_support.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dockring {
+
+std::string VisibleSupportOptions::Check() const {
+  if (!(minGapShare > 0 && minGapShare < 1)) return "visible.min_gap_share must be in (0, 1)";
+  if (maxGaps < 0) return "visible.max_gaps must be >= 0";
+  if (!(crossingReach > 0)) return "visible.crossing_reach must be > 0";
+  if (!(crossingCosine >= 0 && crossingCosine <= 1)) {
+    return "visible.crossing_cosine must be in [0, 1]";
+  }
+  if (!(minVisibleShare > 0 && minVisibleShare <= 1)) {
+    return "visible.min_visible_share must be in (0, 1]";
+  }
+  if (!(minSupport >= 0 && minSupport <= 1)) return "visible.min_support must be in [0, 1]";
+  if (!(minSupportTwoArcs >= 0 && minSupportTwoArcs <= 1)) {
+    return "visible.min_support_two_arcs must be in [0, 1]";
+  }
+  return "";
+}
+
+namespace {
+
+enum SampleState : uint8_t { kOutside = 0, kBacked = 1, kUnbacked = 2 };
+
+// The state of each of `n` evenly spaced (in parameter) perimeter samples.
+void sampleStates(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                  const ValidationOptions& o, int n, std::vector<uint8_t>* states) {
+  states->assign(n, kOutside);
+  const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * M_PI * k / n;
+    const Eigen::Vector2d p = ellipsePoint(e, t), nrm = ellipseNormal(e, t);
+    const int ix = cvRound(p.x()), iy = cvRound(p.y());
+    if (ix < r || iy < r || ix >= w - r || iy >= h - r) continue;
+    bool hit = false;
+    for (int dy = -r; dy <= r && !hit; ++dy) {
+      for (int dx = -r; dx <= r && !hit; ++dx) {
+        hit = backsPerimeter(edges, ix + dx, iy + dy, nrm.x(), nrm.y(), polarity,
+                             o.supportCosine);
+      }
+    }
+    (*states)[k] = hit ? kBacked : kUnbacked;
+  }
+}
+
+}  // namespace
+
+bool crossedAt(const EdgeMap& edges, const Ellipse& e, double t,
+               const VisibleSupportOptions& options) {
+  const Eigen::Vector2d p = ellipsePoint(e, t), nrm = ellipseNormal(e, t);
+  const Eigen::Vector2d tng(-nrm.y(), nrm.x());
+  const int reach = static_cast<int>(std::clamp(options.crossingReach * e.b, 3.0, 10.0));
+  const int w = edges.edges.cols, h = edges.edges.rows;
+  bool inside = false, outside = false;
+  for (int s = -reach; s <= reach; ++s) {
+    if (std::abs(s) < 2) continue;  // the ellipse's own edge pixels
+    if ((s < 0 && inside) || (s > 0 && outside)) continue;
+    for (int q = -reach; q <= reach; ++q) {
+      const Eigen::Vector2d x = p + s * nrm + q * tng;
+      const int ix = cvRound(x.x()), iy = cvRound(x.y());
+      if (ix < 0 || iy < 0 || ix >= w || iy >= h || !edges.edges.ptr<uchar>(iy)[ix]) continue;
+      const double gx = edges.dx.ptr<short>(iy)[ix], gy = edges.dy.ptr<short>(iy)[ix];
+      const double g = std::sqrt(gx * gx + gy * gy);
+      if (g <= 0 || std::abs(gx * nrm.x() + gy * nrm.y()) > options.crossingCosine * g) continue;
+      (s < 0 ? inside : outside) = true;
+      break;
+    }
+    if (inside && outside) return true;
+  }
+  return false;
+}
+
+VisibleSupport visibleSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                              const ValidationOptions& validation,
+                              const VisibleSupportOptions& options, std::vector<uint8_t>* states) {
+  const int n = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
+  sampleStates(edges, e, polarity, validation, n, states);
+  const std::vector<uint8_t>& st = *states;
+  int inside = 0, hits = 0, start = -1;
+  for (int k = 0; k < n; ++k) {
+    inside += st[k] != kOutside;
+    hits += st[k] == kBacked;
+    if (start < 0 && st[k] != kUnbacked) start = k;
+  }
+  VisibleSupport out;
+  if (hits == 0 || start < 0) return out;
+  const int minGap = std::max(3, static_cast<int>(options.minGapShare * n));
+  auto explainedEnd = [&](int k, int neighbour) {
+    return st[neighbour] == kOutside || crossedAt(edges, e, 2 * M_PI * k / n, options);
+  };
+  int explained = 0;
+  // Circular runs of unbacked samples, starting after a sample that is not one.
+  for (int i = 1; i <= n;) {
+    const int k = (start + i) % n;
+    if (st[k] != kUnbacked) {
+      ++i;
+      continue;
+    }
+    int len = 0;
+    while (i + len <= n && st[(start + i + len) % n] == kUnbacked) ++len;
+    const int first = k, last = (start + i + len - 1) % n;
+    if (len >= minGap && explainedEnd(first, (first + n - 1) % n) &&
+        explainedEnd(last, (last + 1) % n)) {
+      explained += len;
+      ++out.explainedGaps;
+    }
+    i += len;
+  }
+  const int visible = inside - explained;
+  out.visibleShare = double(visible) / n;
+  out.support = visible > 0 ? double(hits) / visible : 0.0;
+  return out;
+}
+
+}  // namespace dockring

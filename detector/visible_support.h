@@ -1,0 +1,61 @@
+// Validation on the part of the perimeter that can be seen. A ring partly hidden by an arm, a
+// blob, a label or the frame edge has too little support along its whole perimeter; here a
+// long unbacked run of the perimeter is left out of the count when it is explained: the frame
+// edge ends it, or another edge crosses the ellipse at both of its ends, inside and outside (an
+// occluder's outline does; a crescent's horn, a partial circle's cut or a bolt circle's gaps
+// do not, so those stay counted against the candidate).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "detector/arcs.h"
+#include "detector/edges.h"
+#include "detector/ellipse_geometry.h"
+#include "detector/validation.h"
+
+namespace dockring {
+
+struct VisibleSupportOptions {
+  // Turns the visible-part acceptance off (candidates then need support on the whole perimeter).
+  bool enabled = true;
+  // Unbacked runs shorter than this share of the perimeter are never explained, only counted.
+  double minGapShare = 0.04;
+  // At most this many explained gaps (a bar across the ring makes two).
+  int maxGaps = 2;
+  // The crossing edges are looked for this far from a gap's end, as a share of the semi-minor
+  // axis, clamped to [3, 10] pixels.
+  double crossingReach = 0.25;
+  // A crossing edge pixel's gradient is at least acos(crossingCosine) away from the ellipse's
+  // normal (the ellipse's own edge, and concentric ones, are along it).
+  double crossingCosine = 0.9;
+  // Accepted when the visible part (in the frame, outside explained gaps) is at least this share
+  // of the perimeter...
+  double minVisibleShare = 0.5;
+  // ... and this share of it is backed by edges (three or more arcs grouped) ...
+  double minSupport = 0.85;
+  // ... or this share (two arcs grouped: half the ellipse or less came from the grouping).
+  double minSupportTwoArcs = 0.9;
+
+  std::string Check() const;
+};
+
+struct VisibleSupport {
+  double visibleShare = 0.0;  // share of the perimeter in the frame and outside explained gaps
+  double support = 0.0;       // share of the visible part backed by an edge pixel
+  int explainedGaps = 0;      // gaps left out of the count (the frame edge's included)
+};
+
+// Samples the perimeter about once per pixel as perimeterSupport does, then explains its long
+// unbacked runs. `states` is scratch (one byte a sample), reused between calls.
+VisibleSupport visibleSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                              const ValidationOptions& validation,
+                              const VisibleSupportOptions& options, std::vector<uint8_t>* states);
+
+// True when an edge pixel other than the ellipse's own lies on both sides of the ellipse near
+// its point at parameter t (within the reach of the options).
+bool crossedAt(const EdgeMap& edges, const Ellipse& e, double t,
+               const VisibleSupportOptions& options);
+
+}  // namespace dockring
