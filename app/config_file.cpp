@@ -67,6 +67,8 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"visible", "crossing_cosine", &o.visible.crossingCosine},
       {"visible", "min_visible_share", &o.visible.minVisibleShare},
       {"visible", "min_support", &o.visible.minSupport},
+      {"visible", "small_ring", &o.visible.smallRing},
+      {"visible", "min_visible_share_small", &o.visible.minVisibleShareSmall},
       {"visible", "min_support_two_arcs", &o.visible.minSupportTwoArcs},
       {"second_look", "enabled", &o.secondLook.enabled},
       {"second_look", "canny_low", &o.secondLook.cannyLow},

@@ -104,8 +104,8 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
   const SequenceMetrics m = summarizeSequence(frames);
   const std::vector<BinCount> bins = binOutcomes(truth, frames);
   // Only the hard yardstick's truth has conditions; a sequence's table would be the radius alone.
-  const bool binned = std::any_of(bins.begin(), bins.end(),
-                                  [](const BinCount& b) { return b.group != "radius"; });
+  const bool binned =
+      std::any_of(bins.begin(), bins.end(), [](const BinCount& b) { return b.group != "radius"; });
   if (args.json) {
     auto j = sequenceMetricsToJson(m);
     j["mean_total_ms"] = mean(file.totalMs);

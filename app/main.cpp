@@ -14,8 +14,8 @@
 #include "app/detection_json.h"
 #include "app/devices_command.h"
 #include "app/eval_command.h"
-#include "app/run_command.h"
 #include "app/hard_synth_command.h"
+#include "app/run_command.h"
 #include "app/synth_command.h"
 #include "ui/overlay.h"
 
@@ -162,9 +162,10 @@ int main(int argc, char** argv) {
   synth->add_option("--negatives", synthArgs.approach.negatives, "Frames without the ring")
       ->check(CLI::NonNegativeNumber);
   synth->add_option("--mp4", synthArgs.mp4, "Also write the sequence as an H.264 MP4");
-  synth->add_option("--hard", synthArgs.hardRings,
-                    "The hard yardstick instead: this many ring stills, one condition each in "
-                    "turn, plus --negatives ring-free stills with hard distractors (mixed sizes)")
+  synth
+      ->add_option("--hard", synthArgs.hardRings,
+                   "The hard yardstick instead: this many ring stills, one condition each in "
+                   "turn, plus --negatives ring-free stills with hard distractors (mixed sizes)")
       ->check(CLI::Range(1, 100000));
 
   dockring::BenchArgs benchArgs;

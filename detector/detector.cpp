@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace dockring {
@@ -85,8 +85,8 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
 
   const SecondLookOptions& look = options_.secondLook;
   const double shortSide = std::min(image.cols, image.rows);
-  const bool small = !result.ellipses.empty() &&
-                     result.ellipses[0].ellipse.a < look.smallRingShare * shortSide;
+  const bool small =
+      !result.ellipses.empty() && result.ellipses[0].ellipse.a < look.smallRingShare * shortSide;
   if (mode == DetectMode::Ring && (result.ellipses.empty() || small) && look.enabled) {
     // A small ring may be a marker inside a faint hatch: the second look may find the hatch.
     const std::optional<DetectedEllipse> first =
@@ -104,8 +104,8 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
       select(&result);
       for (auto& e : result.ellipses) e.secondLook = true;
       // The first look's ring stands unless the second one found a larger ring around it.
-      if (first && (result.ellipses.empty() || !encloses(result.ellipses[0].ellipse,
-                                                         first->ellipse))) {
+      if (first &&
+          (result.ellipses.empty() || !encloses(result.ellipses[0].ellipse, first->ellipse))) {
         result.ellipses.assign(1, *first);
       }
     }
@@ -177,7 +177,8 @@ bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse
   const VisibleSupport v =
       visibleSupport(edges_, e, c->polarity, options_.validation, vo, &sampleStates_);
   const double bar = count == 2 ? vo.minSupportTwoArcs : vo.minSupport;
-  if (v.visibleShare < vo.minVisibleShare || v.support < bar || v.explainedGaps > vo.maxGaps) {
+  const double minVisible = e.a < vo.smallRing ? vo.minVisibleShareSmall : vo.minVisibleShare;
+  if (v.visibleShare < minVisible || v.support < bar || v.explainedGaps > vo.maxGaps) {
     return false;
   }
   c->tightSupport *= v.support / std::max(c->support, 1e-9);

@@ -232,7 +232,8 @@ double medianGradientMagnitude(const EdgeMap& edges, std::vector<int>* scratch) 
     const short* dx = edges.dx.ptr<short>(y);
     const short* dy = edges.dy.ptr<short>(y);
     for (int x = 0; x < edges.dx.cols; x += 4) {
-      scratch->push_back(static_cast<int>(std::sqrt(double(dx[x]) * dx[x] + double(dy[x]) * dy[x])));
+      scratch->push_back(
+          static_cast<int>(std::sqrt(double(dx[x]) * dx[x] + double(dy[x]) * dy[x])));
     }
   }
   if (scratch->empty()) return 0.0;

@@ -16,6 +16,10 @@ std::string VisibleSupportOptions::Check() const {
     return "visible.min_visible_share must be in (0, 1]";
   }
   if (!(minSupport >= 0 && minSupport <= 1)) return "visible.min_support must be in [0, 1]";
+  if (!(smallRing >= 0)) return "visible.small_ring must be >= 0";
+  if (!(minVisibleShareSmall > 0 && minVisibleShareSmall <= 1)) {
+    return "visible.min_visible_share_small must be in (0, 1]";
+  }
   if (!(minSupportTwoArcs >= 0 && minSupportTwoArcs <= 1)) {
     return "visible.min_support_two_arcs must be in [0, 1]";
   }
@@ -39,8 +43,7 @@ void sampleStates(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
     bool hit = false;
     for (int dy = -r; dy <= r && !hit; ++dy) {
       for (int dx = -r; dx <= r && !hit; ++dx) {
-        hit = backsPerimeter(edges, ix + dx, iy + dy, nrm.x(), nrm.y(), polarity,
-                             o.supportCosine);
+        hit = backsPerimeter(edges, ix + dx, iy + dy, nrm.x(), nrm.y(), polarity, o.supportCosine);
       }
     }
     (*states)[k] = hit ? kBacked : kUnbacked;

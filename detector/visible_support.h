@@ -33,6 +33,10 @@ struct VisibleSupportOptions {
   // Accepted when the visible part (in the frame, outside explained gaps) is at least this share
   // of the perimeter...
   double minVisibleShare = 0.5;
+  // Rings smaller than this semi-major axis (pixels) need this share in view: a few pixels of a
+  // tiny ring's edge are too easily made by texture.
+  double smallRing = 10.0;
+  double minVisibleShareSmall = 0.85;
   // ... and this share of it is backed by edges (three or more arcs grouped) ...
   double minSupport = 0.85;
   // ... or this share (two arcs grouped: half the ellipse or less came from the grouping).

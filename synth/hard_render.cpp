@@ -126,8 +126,9 @@ void drawLabelText(const HardSceneSpec& s, cv::Mat* image) {
     const int lines = std::max(1, static_cast<int>(o.radius / 12));
     for (int k = 0; k < lines; ++k) {
       const double v = -o.radius + (2 * o.radius) * (k + 0.8) / lines;
-      const cv::Point2d at(o.from.x - 0.9 * o.halfLength * std::cos(o.angle) - v * std::sin(o.angle),
-                           o.from.y - 0.9 * o.halfLength * std::sin(o.angle) + v * std::cos(o.angle));
+      const cv::Point2d at(
+          o.from.x - 0.9 * o.halfLength * std::cos(o.angle) - v * std::sin(o.angle),
+          o.from.y - 0.9 * o.halfLength * std::sin(o.angle) + v * std::cos(o.angle));
       cv::putText(*image, "DOCK-A 42", at, cv::FONT_HERSHEY_SIMPLEX, scale, ink, 1, cv::LINE_AA);
     }
   }

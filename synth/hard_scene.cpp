@@ -9,8 +9,8 @@ namespace dockring {
 
 const char* conditionName(HardCondition c) {
   static const char* const kNames[kHardConditions] = {
-      "clean", "bar",  "blob",  "frame_edge", "glint",    "labels",
-      "low_contrast", "blur", "small", "band", "saturated"};
+      "clean",        "bar",  "blob",  "frame_edge", "glint",    "labels",
+      "low_contrast", "blur", "small", "band",       "saturated"};
   return kNames[static_cast<int>(c)];
 }
 
@@ -112,7 +112,7 @@ void addOccluders(Rng& rng, HardSceneSpec* s) {
       o.from = through - diag * d;
       // Across the whole ring, or an end effector stopping inside it.
       o.to = uniform(rng, 0, 1) < 0.5 ? through + diag * d
-                                       : through + uniform(rng, -0.5, 0.5) * ring.a * d;
+                                      : through + uniform(rng, -0.5, 0.5) * ring.a * d;
       o.grey = occluderGrey(rng, s->face, s->hatch);
       const double w = bisectVisible(ring, s->size, target, 0.5, 2.0 * ring.a, [&](double r) {
         HardOccluder c = o;
@@ -226,8 +226,8 @@ void sampleNegative(Rng& rng, HardSceneSpec* s) {
       break;
     case HardNegative::PartialCircle:
       // Below 1: the wedge cut from a disk, in turns; above: a C stroke whose gap is 1 - (p - 1).
-      s->distractorParam = uniform(rng, 0, 1) < 0.5 ? uniform(rng, 0.2, 0.4)
-                                                    : 1.0 + uniform(rng, 0.6, 0.8);
+      s->distractorParam =
+          uniform(rng, 0, 1) < 0.5 ? uniform(rng, 0.2, 0.4) : 1.0 + uniform(rng, 0.6, 0.8);
       break;
     case HardNegative::BoltCircle:
       s->distractorParam = std::round(uniform(rng, 8, 16));

@@ -68,11 +68,11 @@ struct HardSceneSpec {
   cv::Size size;
   HardCondition condition = HardCondition::Clean;
   HardNegative negative = HardNegative::None;
-  Ellipse ring;            // ring frames: the boundary the truth names (hatch edge or band outer)
-  double face = 180;       // ring face (hatch look) or rim and disk (band look), grey levels
-  double hatch = 40;       // hatch (hatch look) or band (band look), grey levels
-  double body = 90;        // the spacecraft body around the ring, grey levels
-  Ellipse distractor;      // negative frames: the distractor's main circle or ellipse
+  Ellipse ring;        // ring frames: the boundary the truth names (hatch edge or band outer)
+  double face = 180;   // ring face (hatch look) or rim and disk (band look), grey levels
+  double hatch = 40;   // hatch (hatch look) or band (band look), grey levels
+  double body = 90;    // the spacecraft body around the ring, grey levels
+  Ellipse distractor;  // negative frames: the distractor's main circle or ellipse
   double distractorParam = 0;  // its shape parameter (offset, wedge, stroke, bolt count)
   std::vector<HardOccluder> occluders;
   Degradation degradation;  // occluder off: occluders are drawn above

@@ -6,6 +6,7 @@ add_executable(detector_tests
   ellipse_fit_test.cpp
   ellipse_geometry_test.cpp
   grouping_test.cpp
+  hard_cases_test.cpp
   hostile_input_test.cpp
   profile_search_test.cpp
   refinement_test.cpp
@@ -13,7 +14,9 @@ add_executable(detector_tests
   tracking_test.cpp
   validation_test.cpp
 )
-target_link_libraries(detector_tests PRIVATE dockring_detector dockring_eval Catch2::Catch2)
+# dockring_synth draws the hard cases (hard_cases_test.cpp) with exact truth.
+target_link_libraries(detector_tests PRIVATE dockring_detector dockring_eval dockring_synth
+  Catch2::Catch2)
 target_include_directories(detector_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(detector_tests PRIVATE
   DOCKRING_DEFAULT_DATASETS="${DOCKRING_DATASETS_DIR}")

@@ -76,7 +76,10 @@ TEST_CASE(
     "a refresh frame whose full search misses a confirmed track is answered along the normals") {
   dockring::TrackingOptions o;
   o.fullSearchEvery = 4;
-  dockring::RingTracker tracker({}, o);
+  // Without the detector's low-contrast second look, which would find this faint ring itself.
+  dockring::DetectorOptions firstLookOnly;
+  firstLookOnly.secondLook.enabled = false;
+  dockring::RingTracker tracker(firstLookOnly, o);
   Ellipse ring{200, 200, 50, 40, 0.3};
   for (int i = 0; i < 5; ++i) {
     tracker.track(ringFrame(ring));
@@ -90,13 +93,15 @@ TEST_CASE(
   face.b *= 1.3;
   dockring::test::fillEllipse(faint, face, 108);
   dockring::test::fillEllipse(faint, ring, 80);
-  REQUIRE(dockring::EllipseDetector().detect(faint, dockring::DetectMode::Ring).ellipses.empty());
+  REQUIRE(dockring::EllipseDetector(firstLookOnly)
+              .detect(faint, dockring::DetectMode::Ring)
+              .ellipses.empty());
   const auto d = tracker.track(faint);
   CHECK(tracker.answeredBy() == TrackSearch::Profile);
   REQUIRE(d.ellipses.size() == 1);
   CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
   // Without a track to follow, the same frame has no answer.
-  dockring::RingTracker fresh({}, o);
+  dockring::RingTracker fresh(firstLookOnly, o);
   CHECK(fresh.track(faint).ellipses.empty());
 }
 

@@ -2,6 +2,7 @@ add_executable(synth_tests
   ../catch_main.cpp
   approach_test.cpp
   degradation_test.cpp
+  hard_scene_test.cpp
   scene_renderer_test.cpp
   synth_sequence_test.cpp
 )

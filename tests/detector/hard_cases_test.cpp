@@ -1,0 +1,139 @@
+// The paper's failure cases, drawn by synth's hard yardstick renderer with exact truth: the ring
+// is found where a part of it is hidden, faint or tiny, and the hard negatives are never the ring.
+#include <catch2/catch.hpp>
+
+#include "detector/detector.h"
+#include "synth/hard_scene.h"
+
+namespace {
+
+using dockring::HardCondition;
+using dockring::HardNegative;
+using dockring::HardOccluder;
+using dockring::HardSceneSpec;
+
+HardSceneSpec ringSpec(HardCondition condition) {
+  HardSceneSpec s;
+  s.size = {640, 480};
+  s.condition = condition;
+  s.ring = {300, 250, 80, 62, 0.4};
+  s.face = 200;
+  s.hatch = 60;
+  s.body = 95;
+  s.degradation.noiseSigma = 2;
+  s.seed = 5;
+  return s;
+}
+
+// Grows the occluder's size until at most `visible` of the ring is in view.
+void growUntilVisible(HardSceneSpec* s, double visible, double HardOccluder::*size) {
+  for (double v = 1.0; v <= 400; v += 0.5) {
+    s->occluders.back().*size = v;
+    if (dockring::visibleShare(s->ring, s->occluders, s->size) <= visible) return;
+  }
+}
+
+double ringIoU(const HardSceneSpec& spec, double* visible = nullptr) {
+  const dockring::HardScene scene = dockring::renderHardScene(spec);
+  if (visible) *visible = scene.visibleShare;
+  dockring::EllipseDetector detector;
+  const auto d = detector.detect(scene.image, dockring::DetectMode::Ring);
+  if (d.ellipses.empty()) return 0.0;
+  return dockring::ellipseIoU(d.ellipses[0].ellipse, *scene.truth);
+}
+
+bool anyRing(const HardSceneSpec& spec) {
+  const dockring::HardScene scene = dockring::renderHardScene(spec);
+  dockring::EllipseDetector detector;
+  return !detector.detect(scene.image, dockring::DetectMode::Ring).ellipses.empty();
+}
+
+HardSceneSpec negativeSpec(HardNegative kind, double param) {
+  HardSceneSpec s = ringSpec(HardCondition::Clean);
+  s.negative = kind;
+  s.distractor = {320, 240, 70, 58, 0.3};
+  s.distractorParam = param;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a bar across a fifth of the ring: found, with the share seen reported", "[hard]") {
+  HardSceneSpec s = ringSpec(HardCondition::Bar);
+  HardOccluder bar;
+  bar.shape = HardOccluder::Shape::Bar;
+  bar.from = {0, 0};
+  bar.to = {640, 560};
+  bar.grey = 130;
+  s.occluders.push_back(bar);
+  growUntilVisible(&s, 0.8, &HardOccluder::radius);
+  double visible = 0;
+  CHECK(ringIoU(s, &visible) >= 0.8);
+  CHECK(visible == Approx(0.8).margin(0.02));
+}
+
+TEST_CASE("a blob over 40 % of the ring: found", "[hard]") {
+  HardSceneSpec s = ringSpec(HardCondition::Blob);
+  HardOccluder blob;
+  blob.shape = HardOccluder::Shape::Disk;
+  const Eigen::Vector2d on = dockring::ellipsePoint(s.ring, 1.0);
+  blob.centre = {on.x(), on.y()};
+  blob.grey = 150;
+  s.occluders.push_back(blob);
+  growUntilVisible(&s, 0.6, &HardOccluder::radius);
+  CHECK(ringIoU(s) >= 0.8);
+}
+
+TEST_CASE("a face and hatch 12 grey levels apart: found", "[hard]") {
+  HardSceneSpec s = ringSpec(HardCondition::LowContrast);
+  s.face = 140;
+  s.hatch = 128;
+  CHECK(ringIoU(s) >= 0.8);
+}
+
+TEST_CASE("a ring of 7 px inner radius: found", "[hard]") {
+  HardSceneSpec s = ringSpec(HardCondition::Small);
+  s.ring = {200, 150, 7, 6.5, 0.2};
+  // On a body as bright as the face: at this size the face's own outer edge, 2 px out, would
+  // merge with the hatch's in the 3x3 derivatives (the yardstick has both kinds).
+  s.body = 190;
+  CHECK(ringIoU(s) >= 0.8);
+}
+
+TEST_CASE("crescents, partial circles, bolt circles and bright disks are not the ring", "[hard]") {
+  CHECK_FALSE(anyRing(negativeSpec(HardNegative::Crescent, 0.35)));
+  CHECK_FALSE(anyRing(negativeSpec(HardNegative::PartialCircle, 0.3)));  // a wedge cut out
+  CHECK_FALSE(anyRing(negativeSpec(HardNegative::PartialCircle, 1.7)));  // a C stroke
+  CHECK_FALSE(anyRing(negativeSpec(HardNegative::BoltCircle, 12)));
+  CHECK_FALSE(anyRing(negativeSpec(HardNegative::BrightDisk, 0)));
+}
+
+TEST_CASE("the visible part: an occluder's gaps are explained, a partial circle's are not",
+          "[hard]") {
+  HardSceneSpec s = ringSpec(HardCondition::Bar);
+  HardOccluder bar;
+  bar.shape = HardOccluder::Shape::Bar;
+  bar.from = {0, 0};
+  bar.to = {640, 560};
+  bar.radius = 18;
+  bar.grey = 130;
+  s.occluders.push_back(bar);
+  s.degradation.noiseSigma = 0;
+  dockring::EdgeMap edges;
+  dockring::detectEdges(dockring::renderHardScene(s).image, {}, &edges);
+  std::vector<uint8_t> scratch;
+  const auto v =
+      dockring::visibleSupport(edges, s.ring, dockring::Polarity::DarkInside, {}, {}, &scratch);
+  CHECK(v.explainedGaps == 2);
+  CHECK(v.support > 0.95);
+  CHECK(v.visibleShare == Approx(dockring::visibleShare(s.ring, s.occluders, s.size)).margin(0.04));
+
+  // The same ellipse over a disk with a third cut out: the cut's gap stays unexplained.
+  HardSceneSpec cut = negativeSpec(HardNegative::PartialCircle, 0.33);
+  cut.degradation.noiseSigma = 0;
+  dockring::detectEdges(dockring::renderHardScene(cut).image, {}, &edges);
+  const auto c = dockring::visibleSupport(edges, cut.distractor, dockring::Polarity::DarkInside, {},
+                                          {}, &scratch);
+  CHECK(c.explainedGaps == 0);
+  CHECK(c.support < 0.75);
+}
