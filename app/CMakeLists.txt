@@ -13,6 +13,7 @@ add_library(dockring_app STATIC
   run_command.cpp
   hard_synth_command.cpp
   synth_command.cpp
+  yardstick_command.cpp
 )
 target_include_directories(dockring_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dockring_app PRIVATE

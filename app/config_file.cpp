@@ -61,6 +61,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"refinement", "enabled", &o.refinement.enabled},
       {"refinement", "iterations", &o.refinement.iterations},
       {"visible", "enabled", &o.visible.enabled},
+      {"visible", "min_whole_support", &o.visible.minWholeSupport},
       {"visible", "min_gap_share", &o.visible.minGapShare},
       {"visible", "max_gaps", &o.visible.maxGaps},
       {"visible", "crossing_reach", &o.visible.crossingReach},

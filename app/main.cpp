@@ -17,6 +17,7 @@
 #include "app/hard_synth_command.h"
 #include "app/run_command.h"
 #include "app/synth_command.h"
+#include "app/yardstick_command.h"
 #include "ui/overlay.h"
 
 namespace {
@@ -168,6 +169,15 @@ int main(int argc, char** argv) {
                    "turn, plus --negatives ring-free stills with hard distractors (mixed sizes)")
       ->check(CLI::Range(1, 100000));
 
+  dockring::YardstickArgs yardstickArgs;
+  auto* yardstick = app.add_subcommand(
+      "yardstick", "Score ring mode and EDCircles on a `synth --hard` folder, per condition");
+  yardstick->add_option("dir", yardstickArgs.dir, "Folder written by synth --hard")->required();
+  yardstick->add_option("--config", yardstickArgs.config, "JSON file of detector options");
+  yardstick->add_option("--detections", yardstickArgs.detections,
+                        "Also write dockring's detections here (JSON lines)");
+  yardstick->add_option("--md", yardstickArgs.markdown, "Also write the report here");
+
   dockring::BenchArgs benchArgs;
   auto* bench = app.add_subcommand("bench", "Time the stages beside cv::Canny and EDCircles");
   bench->add_option("images", benchArgs.images, "Images to time");
@@ -178,6 +188,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   bench->add_flag("--all", benchArgs.all, "Time the all-ellipses mode");
   bench->add_flag("--track", benchArgs.track, "Also time the tracker, frames in order as a video");
+  bench->add_option("--config", benchArgs.config, "JSON file of detector options");
   bench->add_option("--md", benchArgs.markdown, "Also write the markdown report here");
   bench->add_option("--json", benchArgs.json, "Also write the JSON report here");
 
@@ -226,6 +237,7 @@ int main(int argc, char** argv) {
   if (*devices) return dockring::runDevices(devicesJson, devicesFake, std::cout);
 
   if (*bench) return dockring::runBench(benchArgs, std::cout, std::cerr);
+  if (*yardstick) return dockring::runYardstick(yardstickArgs, std::cout, std::cerr);
 
   if (*synth) {
     if (!dockring::parseSize(synthSize, &synthArgs.approach.width, &synthArgs.approach.height)) {

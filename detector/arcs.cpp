@@ -168,29 +168,81 @@ void sortAlongDiagonal(bool falling, ArcSet* out) {
   pts.swap(sorted);
 }
 
+// True when two pixels in a row of the ordered component are not neighbours: the diagonal sort
+// interleaved two branches (a ring's arc joined at a corner by an occluder's edge).
+bool orderHasJump(const std::vector<cv::Point>& pts) {
+  for (size_t i = 1; i < pts.size(); ++i) {
+    if (std::abs(pts[i].x - pts[i - 1].x) > 2 || std::abs(pts[i].y - pts[i - 1].y) > 2) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Re-orders out->component as a walk through its pixels from its first one, neighbour to
+// neighbour (edge-sharing ones first); pixels off the walk (side branches) are dropped. The
+// walk follows a corner where the sort cannot, so the corner split can then cut there.
+void walkComponent(cv::Mat* labels, ArcSet* out) {
+  constexpr uchar kMark = 255;  // labels are 0..4: a value no quadrant has
+  // Raw addressing, as in collectComponent: the neighbours of a pixel on the frame's edge lie
+  // in the zero border around the labels.
+  const auto at = [labels](cv::Point p) -> uchar& {
+    return labels->data[static_cast<ptrdiff_t>(p.y) * static_cast<ptrdiff_t>(labels->step) + p.x];
+  };
+  std::vector<cv::Point>& pts = out->component;
+  for (const cv::Point& p : pts) at(p) = kMark;
+  std::vector<cv::Point>& path = out->sortedComponent;
+  path.clear();
+  static const cv::Point kSteps[8] = {{1, 0}, {0, 1},  {-1, 0},  {0, -1},
+                                      {1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+  cv::Point p = pts[0];
+  at(p) = 0;
+  for (bool moved = true; moved;) {
+    path.push_back(p);
+    moved = false;
+    for (const cv::Point& d : kSteps) {
+      uchar& next = at(p + d);
+      if (next != kMark) continue;
+      next = 0;
+      p += d;
+      moved = true;
+      break;
+    }
+  }
+  for (const cv::Point& q : pts) at(q) = 0;
+  pts.swap(path);
+}
+
 // Appends points[begin, end) of the component as one arc, if it is long and curved enough.
 void emitArc(const EdgeMap& edges, const ArcOptions& options, int gradQuadrant,
              const std::vector<cv::Point>& comp, int begin, int end, double sagitta, ArcSet* out) {
+  // A walked component (walkComponent) may run right to left; arcs run left to right, and
+  // the sagitta's sign is taken along that direction.
+  const bool falling = (gradQuadrant == 0 || gradQuadrant == 2);
+  auto key = [falling](const cv::Point& p) { return falling ? p.x - p.y : p.x + p.y; };
+  const bool reversed = key(comp[begin]) > key(comp[end - 1]);
   Arc arc;
-  classifyArc(gradQuadrant, sagitta, &arc.quadrant, &arc.polarity);
+  classifyArc(gradQuadrant, reversed ? -sagitta : sagitta, &arc.quadrant, &arc.polarity);
   if (arc.polarity == Polarity::BrightInside && !options.keepBrightInside) return;
   arc.begin = static_cast<int>(out->points.size());
   out->points.insert(out->points.end(), comp.begin() + begin, comp.begin() + end);
   arc.end = static_cast<int>(out->points.size());
-  arc.minX = arc.maxX = comp[begin].x;
-  arc.minY = arc.maxY = comp[begin].y;
-  for (int i = begin; i < end; ++i) {
-    arc.minX = std::min(arc.minX, comp[i].x);
-    arc.maxX = std::max(arc.maxX, comp[i].x);
-    arc.minY = std::min(arc.minY, comp[i].y);
-    arc.maxY = std::max(arc.maxY, comp[i].y);
+  if (reversed) std::reverse(out->points.begin() + arc.begin, out->points.end());
+  const std::vector<cv::Point>& pts = out->points;
+  arc.minX = arc.maxX = pts[arc.begin].x;
+  arc.minY = arc.maxY = pts[arc.begin].y;
+  for (int i = arc.begin; i < arc.end; ++i) {
+    arc.minX = std::min(arc.minX, pts[i].x);
+    arc.maxX = std::max(arc.maxX, pts[i].x);
+    arc.minY = std::min(arc.minY, pts[i].y);
+    arc.maxY = std::max(arc.maxY, pts[i].y);
   }
-  arc.left = toVec(comp[begin]);
-  arc.right = toVec(comp[end - 1]);
-  arc.mid = toVec(comp[(begin + end) / 2]);
-  const int k = std::min(options.endNormalPixels, (end - begin + 1) / 2);
-  arc.normalLeft = endNormal(edges, comp, begin, begin + k, arc.polarity);
-  arc.normalRight = endNormal(edges, comp, end - k, end, arc.polarity);
+  arc.left = toVec(pts[arc.begin]);
+  arc.right = toVec(pts[arc.end - 1]);
+  arc.mid = toVec(pts[(arc.begin + arc.end) / 2]);
+  const int k = std::min(options.endNormalPixels, (arc.end - arc.begin + 1) / 2);
+  arc.normalLeft = endNormal(edges, pts, arc.begin, arc.begin + k, arc.polarity);
+  arc.normalRight = endNormal(edges, pts, arc.end - k, arc.end, arc.polarity);
   arc.sagitta = std::abs(sagitta);
   out->arcs.push_back(arc);
 }
@@ -242,6 +294,7 @@ void extractArcs(const EdgeMap& edges, const ArcOptions& options, ArcSet* out) {
     // this key: x - y where the gradient is (+,+) or (-,-), x + y otherwise.
     const bool falling = (q == 0 || q == 2);
     sortAlongDiagonal(falling, out);
+    if (orderHasJump(out->component)) walkComponent(&labels, out);
     splitAndEmit(edges, options, q, out);
   }
 }

@@ -11,11 +11,34 @@ namespace dockring {
 namespace {
 using Clock = std::chrono::steady_clock;
 
-// Candidates with less support along the whole perimeter are not worth the visible-part test:
-// half of it hidden and the rest 85 % backed is 0.43, and the early stop underestimates.
-constexpr double kVisiblePrefilter = 0.3;
 // Ring candidates backed along this share of the perimeter in the frame have no gap to explain.
 constexpr double kNothingToExplain = 0.95;
+
+// Mean grey of `gray` over 32 points of the ellipse scaled by `scale` about its centre (points
+// off the frame skipped; -1 when none is on it).
+double meanGreyAt(const cv::Mat& gray, const Ellipse& e, double scale) {
+  double sum = 0;
+  int count = 0;
+  for (int k = 0; k < 32; ++k) {
+    Ellipse s = e;
+    s.a *= scale;
+    s.b *= scale;
+    const Eigen::Vector2d p = ellipsePoint(s, 2 * M_PI * k / 32);
+    const int x = cvRound(p.x()), y = cvRound(p.y());
+    if (x < 0 || y < 0 || x >= gray.cols || y >= gray.rows) continue;
+    sum += gray.ptr<uchar>(y)[x];
+    ++count;
+  }
+  return count ? sum / count : -1.0;
+}
+
+// True when the ring's surroundings, 2.5 radii out, are darker than midway between its inside
+// and its face: a small bright-rimmed ellipse inside a hatch (a marker) rather than the ring.
+bool darkAround(const cv::Mat& gray, const Ellipse& e) {
+  const double inside = meanGreyAt(gray, e, 0.5), face = meanGreyAt(gray, e, 1.2);
+  const double around = meanGreyAt(gray, e, 2.5);
+  return around >= 0 && around < 0.5 * (inside + face);
+}
 
 // True when `outer` is larger than `inner` and holds its centre.
 bool encloses(const Ellipse& outer, const Ellipse& inner) {
@@ -85,8 +108,9 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
 
   const SecondLookOptions& look = options_.secondLook;
   const double shortSide = std::min(image.cols, image.rows);
-  const bool small =
-      !result.ellipses.empty() && result.ellipses[0].ellipse.a < look.smallRingShare * shortSide;
+  const bool small = !result.ellipses.empty() &&
+                     result.ellipses[0].ellipse.a < look.smallRingShare * shortSide &&
+                     darkAround(edges_.gray, result.ellipses[0].ellipse);
   if (mode == DetectMode::Ring && (result.ellipses.empty() || small) && look.enabled) {
     // A small ring may be a marker inside a faint hatch: the second look may find the hatch.
     const std::optional<DetectedEllipse> first =
@@ -100,7 +124,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
       arcOptions.minLength = std::min(arcOptions.minLength, look.minArcLength);
       candidates_.clear();
       result.ellipses.clear();
-      search(image, faint, arcOptions, &result.ms);
+      search(image, faint, arcOptions, &result.ms, /*sameDerivatives=*/true);
       select(&result);
       for (auto& e : result.ellipses) e.secondLook = true;
       // The first look's ring stands unless the second one found a larger ring around it.
@@ -120,9 +144,13 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
 }
 
 void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOptions,
-                             const ArcOptions& arcOptions, StageTimes* ms) {
+                             const ArcOptions& arcOptions, StageTimes* ms, bool sameDerivatives) {
   auto t = Clock::now();
-  detectEdges(image, edgeOptions, &edges_);
+  if (sameDerivatives) {
+    rethresholdEdges(edgeOptions.cannyLow, edgeOptions.cannyHigh, &edges_);
+  } else {
+    detectEdges(image, edgeOptions, &edges_);
+  }
   ms->edges += msSince(t);
 
   t = Clock::now();
@@ -164,19 +192,19 @@ bool EllipseDetector::wholeSupported(const Ellipse& e, int count, DetectedEllips
 bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse* c) {
   const VisibleSupportOptions& vo = options_.visible;
   const PerimeterSupport s =
-      perimeterSupport(edges_, e, c->polarity, options_.validation, kVisiblePrefilter);
+      perimeterSupport(edges_, e, c->polarity, options_.validation, vo.minWholeSupport);
   c->support = s.support;
   c->tightSupport = s.tightSupport;
-  if (s.insideShare < options_.validation.minInsideShare || s.support < kVisiblePrefilter) {
+  if (s.insideShare < options_.validation.minInsideShare || s.support < vo.minWholeSupport) {
     return false;
   }
   // Backed nearly all round: no gap to explain.
   if (s.support >= kNothingToExplain) return true;
   // Otherwise judged on the part in view: a long gap counts against the candidate unless an
   // occluder or the frame edge explains it (a crescent's or a partial circle's does not).
-  const VisibleSupport v =
-      visibleSupport(edges_, e, c->polarity, options_.validation, vo, &sampleStates_);
   const double bar = count == 2 ? vo.minSupportTwoArcs : vo.minSupport;
+  const VisibleSupport v =
+      visibleSupport(edges_, e, c->polarity, options_.validation, vo, &sampleStates_, bar);
   const double minVisible = e.a < vo.smallRing ? vo.minVisibleShareSmall : vo.minVisibleShare;
   if (v.visibleShare < minVisible || v.support < bar || v.explainedGaps > vo.maxGaps) {
     return false;

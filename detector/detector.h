@@ -46,7 +46,8 @@ struct SecondLookOptions {
   // T_p of the second look.
   int minArcLength = 7;
   // Also taken when the first look's ring is smaller than this share of the frame's short
-  // side (it may be a marker inside a hatch too faint for the first look).
+  // side and darkness lies around it (it may be a marker inside a hatch too faint for the
+  // first look).
   double smallRingShare = 0.05;
 
   std::string Check() const;
@@ -97,9 +98,10 @@ class EllipseDetector {
   const DetectorOptions& options() const { return options_; }
 
  private:
-  // Edges, arcs, grouping and candidates of one look at the frame.
+  // Edges, arcs, grouping and candidates of one look at the frame; with `sameDerivatives` the
+  // edges are the last look's derivatives thresholded anew (the blur is the same).
   void search(const cv::Mat& image, const EdgeOptions& edges, const ArcOptions& arcs,
-              StageTimes* ms);
+              StageTimes* ms, bool sameDerivatives = false);
   // The ring or all ellipses of the distinct candidates into `result`.
   void select(Detection* result);
   // The support tests of a fitted group into `c`; true when it is supported: along the whole

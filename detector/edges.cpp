@@ -226,6 +226,10 @@ void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out)
   cannyFromDerivatives(out->dx, out->dy, options.cannyLow, options.cannyHigh, out);
 }
 
+void rethresholdEdges(double cannyLow, double cannyHigh, EdgeMap* edges) {
+  cannyFromDerivatives(edges->dx, edges->dy, cannyLow, cannyHigh, edges);
+}
+
 double medianGradientMagnitude(const EdgeMap& edges, std::vector<int>* scratch) {
   scratch->clear();
   for (int y = 0; y < edges.dx.rows; y += 4) {

@@ -51,6 +51,10 @@ void viewInto(cv::Mat* storage, cv::Size size, int type, cv::Mat* view);
 // seen before allocates nothing.
 void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out);
 
+// Canny's suppression and hysteresis again on the derivatives detectEdges left in `edges`, at
+// other thresholds: a second look at the same frame without its blur and Sobel passes.
+void rethresholdEdges(double cannyLow, double cannyHigh, EdgeMap* edges);
+
 // The median L2 gradient magnitude of `edges`' derivatives over every 4th pixel of every 4th
 // row: on most frames flat surfaces dominate, so it measures noise and fine texture.
 // `scratch` is reused between calls.

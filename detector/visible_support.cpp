@@ -6,6 +6,9 @@
 namespace dockring {
 
 std::string VisibleSupportOptions::Check() const {
+  if (!(minWholeSupport >= 0 && minWholeSupport <= 1)) {
+    return "visible.min_whole_support must be in [0, 1]";
+  }
   if (!(minGapShare > 0 && minGapShare < 1)) return "visible.min_gap_share must be in (0, 1)";
   if (maxGaps < 0) return "visible.max_gaps must be >= 0";
   if (!(crossingReach > 0)) return "visible.crossing_reach must be > 0";
@@ -35,15 +38,27 @@ void sampleStates(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
                   const ValidationOptions& o, int n, std::vector<uint8_t>* states) {
   states->assign(n, kOutside);
   const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
+  const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
+  // (cos t, sin t) advanced by a fixed rotation per sample, as perimeterSupport does.
+  const double cd = std::cos(2.0 * M_PI / n), sd = std::sin(2.0 * M_PI / n);
+  double ct = 1.0, st = 0.0;
   for (int k = 0; k < n; ++k) {
-    const double t = 2 * M_PI * k / n;
-    const Eigen::Vector2d p = ellipsePoint(e, t), nrm = ellipseNormal(e, t);
-    const int ix = cvRound(p.x()), iy = cvRound(p.y());
+    const double px = e.x + e.a * ct * ca - e.b * st * sa;
+    const double py = e.y + e.a * ct * sa + e.b * st * ca;
+    const double nu = ct / e.a, nv = st / e.b;
+    double nx = nu * ca - nv * sa, ny = nu * sa + nv * ca;
+    const double nlen = std::sqrt(nx * nx + ny * ny);
+    nx /= nlen;
+    ny /= nlen;
+    const double ct1 = ct * cd - st * sd;
+    st = st * cd + ct * sd;
+    ct = ct1;
+    const int ix = cvRound(px), iy = cvRound(py);
     if (ix < r || iy < r || ix >= w - r || iy >= h - r) continue;
     bool hit = false;
     for (int dy = -r; dy <= r && !hit; ++dy) {
       for (int dx = -r; dx <= r && !hit; ++dx) {
-        hit = backsPerimeter(edges, ix + dx, iy + dy, nrm.x(), nrm.y(), polarity, o.supportCosine);
+        hit = backsPerimeter(edges, ix + dx, iy + dy, nx, ny, polarity, o.supportCosine);
       }
     }
     (*states)[k] = hit ? kBacked : kUnbacked;
@@ -79,7 +94,8 @@ bool crossedAt(const EdgeMap& edges, const Ellipse& e, double t,
 
 VisibleSupport visibleSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
                               const ValidationOptions& validation,
-                              const VisibleSupportOptions& options, std::vector<uint8_t>* states) {
+                              const VisibleSupportOptions& options, std::vector<uint8_t>* states,
+                              double minSupport) {
   const int n = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
   sampleStates(edges, e, polarity, validation, n, states);
   const std::vector<uint8_t>& st = *states;
@@ -96,6 +112,22 @@ VisibleSupport visibleSupport(const EdgeMap& edges, const Ellipse& e, Polarity p
     return st[neighbour] == kOutside || crossedAt(edges, e, 2 * M_PI * k / n, options);
   };
   int explained = 0;
+  if (minSupport > 0) {
+    // The best support any explanation could give: every long run explained. Below the bar,
+    // the crossings need not be looked for.
+    int longRuns = 0;
+    for (int i = 1; i <= n;) {
+      int len = 0;
+      while (i + len <= n && st[(start + i + len) % n] == kUnbacked) ++len;
+      if (len >= minGap) longRuns += len;
+      i += std::max(len, 1);
+    }
+    if (inside - longRuns <= 0 || double(hits) / (inside - longRuns) < minSupport) {
+      out.visibleShare = double(inside - longRuns) / n;
+      out.support = inside - longRuns > 0 ? double(hits) / (inside - longRuns) : 0.0;
+      return out;
+    }
+  }
   // Circular runs of unbacked samples, starting after a sample that is not one.
   for (int i = 1; i <= n;) {
     const int k = (start + i) % n;

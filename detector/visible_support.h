@@ -20,6 +20,9 @@ namespace dockring {
 struct VisibleSupportOptions {
   // Turns the visible-part acceptance off (candidates then need support on the whole perimeter).
   bool enabled = true;
+  // Candidates with less support along the whole perimeter in the frame are not worth the
+  // visible-part test (half of it hidden and the rest 85 % backed is 0.43).
+  double minWholeSupport = 0.4;
   // Unbacked runs shorter than this share of the perimeter are never explained, only counted.
   double minGapShare = 0.04;
   // At most this many explained gaps (a bar across the ring makes two).
@@ -52,10 +55,13 @@ struct VisibleSupport {
 };
 
 // Samples the perimeter about once per pixel as perimeterSupport does, then explains its long
-// unbacked runs. `states` is scratch (one byte a sample), reused between calls.
+// unbacked runs. `states` is scratch (one byte a sample), reused between calls. With
+// `minSupport` > 0 it returns early, gaps unexplained, when even explaining every long run would
+// leave the support below it.
 VisibleSupport visibleSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
                               const ValidationOptions& validation,
-                              const VisibleSupportOptions& options, std::vector<uint8_t>* states);
+                              const VisibleSupportOptions& options, std::vector<uint8_t>* states,
+                              double minSupport = 0.0);
 
 // True when an edge pixel other than the ellipse's own lies on both sides of the ellipse near
 // its point at parameter t (within the reach of the options).

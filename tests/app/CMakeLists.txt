@@ -9,6 +9,7 @@ add_executable(app_tests
   render_session_test.cpp
   run_command_test.cpp
   synth_command_test.cpp
+  yardstick_command_test.cpp
 )
 target_link_libraries(app_tests PRIVATE dockring_app Catch2::Catch2)
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR})

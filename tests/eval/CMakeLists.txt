@@ -1,5 +1,6 @@
 add_executable(eval_tests
   ../catch_main.cpp
+  condition_bins_test.cpp
   dataset_test.cpp
   detections_file_test.cpp
   matching_test.cpp
