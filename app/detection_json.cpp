@@ -25,6 +25,11 @@ nlohmann::ordered_json ellipseToJson(const DetectedEllipse& d) {
           {"support", rounded(d.support)},
           {"polarity", d.polarity == Polarity::DarkInside ? "dark_inside" : "bright_inside"},
           {"visible_share", rounded(d.visibleShare)},
+          {"partner_scale", rounded(d.partnerScale)},
+          // The partner outside: the hatch's edge inside a ring face; inside: a band's outer edge.
+          {"boundary", d.partnerScale > 1   ? "hatch_edge"
+                       : d.partnerScale > 0 ? "band_outer"
+                                            : "unpaired"},
           {"second_look", d.secondLook}};
 }
 

@@ -1,6 +1,7 @@
 # The pure detector: OpenCV core/imgproc and Eigen only; no I/O, no threads.
 add_library(dockring_detector
   arcs.cpp
+  concentric.cpp
   detector.cpp
   edges.cpp
   ellipse_fit.cpp

@@ -51,9 +51,9 @@ double msSince(Clock::time_point t0) {
 }  // namespace
 
 std::string DetectorOptions::Check() const {
-  for (const std::string& problem :
-       {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
-        selection.Check(), refinement.Check(), visible.Check(), secondLook.Check()}) {
+  for (const std::string& problem : {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(),
+                                     validation.Check(), selection.Check(), refinement.Check(),
+                                     visible.Check(), secondLook.Check(), concentric.Check()}) {
     if (!problem.empty()) return problem;
   }
   return "";
@@ -168,6 +168,13 @@ void EllipseDetector::select(Detection* result) {
   const auto t = Clock::now();
   keepDistinct(options_.selection, &candidates_, &polygonScratch_);
   if (mode_ == DetectMode::Ring) {
+    if (options_.concentric.enabled) {
+      for (DetectedEllipse& c : candidates_) {
+        if (!ringEligible(c, options_.selection)) continue;
+        c.partnerScale = concentricPartner(edges_, c.ellipse, c.polarity, options_.validation,
+                                           options_.concentric);
+      }
+    }
     const int ring = chooseRing(candidates_, options_.selection);
     if (ring >= 0) result->ellipses.push_back(candidates_[ring]);
   } else {

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "detector/arcs.h"
+#include "detector/concentric.h"
 #include "detector/edges.h"
 #include "detector/ellipse_fit.h"
 #include "detector/grouping.h"
@@ -48,7 +49,7 @@ struct SecondLookOptions {
   // Also taken when the first look's ring is smaller than this share of the frame's short
   // side and darkness lies around it (it may be a marker inside a hatch too faint for the
   // first look).
-  double smallRingShare = 0.05;
+  double smallRingShare = 0.12;
 
   std::string Check() const;
 };
@@ -63,6 +64,7 @@ struct DetectorOptions {
   RefinementOptions refinement;
   VisibleSupportOptions visible;
   SecondLookOptions secondLook;
+  ConcentricOptions concentric;
 
   // The first problem of any stage's options, or an empty string.
   std::string Check() const;

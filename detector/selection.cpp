@@ -20,6 +20,7 @@ std::string SelectionOptions::Check() const {
   }
   if (maxEllipses < 1) return "selection.max_ellipses must be >= 1";
   if (!(minRingSemiAxis >= 0)) return "selection.min_ring_semi_axis must be >= 0";
+  if (!(partnerBonus >= 0)) return "selection.partner_bonus must be >= 0";
   return "";
 }
 
@@ -67,24 +68,28 @@ void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>*
   c.resize(kept);
 }
 
+bool ringEligible(const DetectedEllipse& c, const SelectionOptions& options) {
+  return c.polarity == Polarity::DarkInside && c.support >= options.minSupportRing &&
+         c.ellipse.a >= options.minRingSemiAxis;
+}
+
 int chooseRing(const std::vector<DetectedEllipse>& candidates, const SelectionOptions& options) {
   double bestQuality = -1.0;
   for (const auto& c : candidates) {
-    if (c.polarity == Polarity::DarkInside && c.support >= options.minSupportRing &&
-        c.ellipse.a >= options.minRingSemiAxis) {
-      bestQuality = std::max(bestQuality, c.quality);
-    }
+    if (ringEligible(c, options)) bestQuality = std::max(bestQuality, c.quality);
   }
+  // The ring's signature outranks a lone ellipse: a candidate with a concentric partner stays in
+  // the running whatever its quality (partly hidden, it scores lower than a complete circle)
+  // and its size counts partnerBonus more.
+  auto rank = [&](const DetectedEllipse& c) {
+    return c.ellipse.a * c.ellipse.b * (c.partnerScale > 0 ? 1.0 + options.partnerBonus : 1.0);
+  };
   int chosen = -1;
   for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
     const auto& c = candidates[i];
-    if (c.polarity != Polarity::DarkInside || c.support < options.minSupportRing) continue;
-    if (c.ellipse.a < options.minRingSemiAxis) continue;
-    if (c.quality < bestQuality - options.ringQualityMargin) continue;
-    if (chosen < 0 ||
-        c.ellipse.a * c.ellipse.b > candidates[chosen].ellipse.a * candidates[chosen].ellipse.b) {
-      chosen = i;
-    }
+    if (!ringEligible(c, options)) continue;
+    if (c.partnerScale <= 0 && c.quality < bestQuality - options.ringQualityMargin) continue;
+    if (chosen < 0 || rank(c) > rank(candidates[chosen])) chosen = i;
   }
   return chosen;
 }

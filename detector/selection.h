@@ -23,6 +23,9 @@ struct SelectionOptions {
   // Ring mode: smaller ellipses (semi-major axis, pixels) are never the ring; a bolt head or a
   // speck of texture is that small, the smallest ring to find is 6 px.
   double minRingSemiAxis = 5.0;
+  // Ring mode: a candidate with a concentric partner (concentric.h) ranks as if its area were
+  // 1 + this times larger, and no quality margin applies to it.
+  double partnerBonus = 1.0;
   // At most this many ellipses are reported in all-ellipses mode.
   int maxEllipses = 64;
 
@@ -37,6 +40,7 @@ struct DetectedEllipse {
   double support = 0.0;       // share of the perimeter backed by edge pixels
   double tightSupport = 0.0;  // the same with no search radius: separates fits 1 px apart
   double quality = 0.0;       // arcScore x (support + tightSupport) / 2: the ranking and the score
+  double partnerScale = 0.0;  // ring mode: scale of the concentric partner (concentric.h), or 0
   double visibleShare = 1.0;  // share of the perimeter in view (below 1: partly hidden)
   bool secondLook = false;    // found by the low-contrast second look
   std::array<int, 4> arcs = {-1, -1, -1, -1};  // indices into the frame's ArcSet
@@ -57,8 +61,13 @@ bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou,
 void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>* candidates,
                   PolygonScratch* scratch = nullptr);
 
-// Index of the docking ring among distinct candidates, or -1: dark inside, support at least
-// minSupportRing; of those within ringQualityMargin of the best quality, the largest.
+// True when `c` may be the docking ring: dark inside, support at least minSupportRing, not
+// smaller than minRingSemiAxis.
+bool ringEligible(const DetectedEllipse& c, const SelectionOptions& options);
+
+// Index of the docking ring among distinct candidates, or -1: of the eligible ones within
+// ringQualityMargin of the best quality, or with a concentric partner, the largest (partnered
+// ones by partnerBonus larger).
 int chooseRing(const std::vector<DetectedEllipse>& candidates, const SelectionOptions& options);
 
 }  // namespace dockring
