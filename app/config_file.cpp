@@ -77,6 +77,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"second_look", "noise_factor", &o.secondLook.noiseFactor},
       {"second_look", "min_arc_length", &o.secondLook.minArcLength},
       {"second_look", "small_ring_share", &o.secondLook.smallRingShare},
+      {"second_look", "require_partner", &o.secondLook.requirePartner},
       {"selection", "min_ring_semi_axis", &o.selection.minRingSemiAxis},
       {"selection", "partner_bonus", &o.selection.partnerBonus},
       {"concentric", "enabled", &o.concentric.enabled},
@@ -84,7 +85,6 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"concentric", "outer_max", &o.concentric.outerMax},
       {"concentric", "inner_min", &o.concentric.innerMin},
       {"concentric", "inner_max", &o.concentric.innerMax},
-      {"concentric", "step", &o.concentric.step},
       {"concentric", "min_support", &o.concentric.minSupport},
   };
 }

@@ -40,6 +40,20 @@ bool darkAround(const cv::Mat& gray, const Ellipse& e) {
   return around >= 0 && around < 0.5 * (inside + face);
 }
 
+// True when most of the ring face's outer edge (1.3x the ellipse) lies in a frame of `size`,
+// so that a partner could have been seen.
+bool faceInFrame(const Ellipse& e, cv::Size size) {
+  Ellipse face = e;
+  face.a *= 1.3;
+  face.b *= 1.3;
+  int inside = 0;
+  for (int k = 0; k < 64; ++k) {
+    const Eigen::Vector2d p = ellipsePoint(face, 2 * M_PI * k / 64);
+    inside += p.x() >= 0 && p.y() >= 0 && p.x() < size.width && p.y() < size.height;
+  }
+  return inside >= 0.8 * 64;
+}
+
 // True when `outer` is larger than `inner` and holds its centre.
 bool encloses(const Ellipse& outer, const Ellipse& inner) {
   return outer.a > inner.a && rayDistance(outer, Eigen::Vector2d(inner.x, inner.y)) > 0;
@@ -127,6 +141,10 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
       search(image, faint, arcOptions, &result.ms, /*sameDerivatives=*/true);
       select(&result);
       for (auto& e : result.ellipses) e.secondLook = true;
+      if (look.requirePartner && !result.ellipses.empty() && result.ellipses[0].partnerScale <= 0 &&
+          faceInFrame(result.ellipses[0].ellipse, image.size())) {
+        result.ellipses.clear();
+      }
       // The first look's ring stands unless the second one found a larger ring around it.
       if (first &&
           (result.ellipses.empty() || !encloses(result.ellipses[0].ellipse, first->ellipse))) {
@@ -172,7 +190,7 @@ void EllipseDetector::select(Detection* result) {
       for (DetectedEllipse& c : candidates_) {
         if (!ringEligible(c, options_.selection)) continue;
         c.partnerScale = concentricPartner(edges_, c.ellipse, c.polarity, options_.validation,
-                                           options_.concentric);
+                                           options_.concentric, &partnerScratch_);
       }
     }
     const int ring = chooseRing(candidates_, options_.selection);

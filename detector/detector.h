@@ -50,6 +50,10 @@ struct SecondLookOptions {
   // side and darkness lies around it (it may be a marker inside a hatch too faint for the
   // first look).
   double smallRingShare = 0.12;
+  // The second look's ring needs a concentric partner where its face would lie in the frame:
+  // at thresholds this low, a lone dark disk (an arm's round end, a dark part) is too easily
+  // found.
+  bool requirePartner = true;
 
   std::string Check() const;
 };
@@ -128,6 +132,7 @@ class EllipseDetector {
   PolygonScratch polygonScratch_;
   std::vector<uint8_t> sampleStates_;
   std::vector<int> magnitudeScratch_;
+  std::vector<double> partnerScratch_;
 };
 
 }  // namespace dockring

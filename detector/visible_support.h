@@ -38,7 +38,7 @@ struct VisibleSupportOptions {
   double minVisibleShare = 0.5;
   // Rings smaller than this semi-major axis (pixels) need this share in view: a few pixels of a
   // tiny ring's edge are too easily made by texture.
-  double smallRing = 10.0;
+  double smallRing = 16.0;
   double minVisibleShareSmall = 0.85;
   // ... and this share of it is backed by edges (three or more arcs grouped) ...
   double minSupport = 0.85;
