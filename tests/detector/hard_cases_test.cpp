@@ -94,9 +94,10 @@ TEST_CASE("a face and hatch 12 grey levels apart: found", "[hard]") {
 TEST_CASE("a ring of 7 px inner radius: found", "[hard]") {
   HardSceneSpec s = ringSpec(HardCondition::Small);
   s.ring = {200, 150, 7, 6.5, 0.2};
-  // On a body as bright as the face: at this size the face's own outer edge, 2 px out, would
-  // merge with the hatch's in the 3x3 derivatives (the yardstick has both kinds).
-  s.body = 190;
+  // The face 60 grey levels above the body: its outer edge, 2 px out, is the partner the
+  // faint-edge look asks for, yet weak enough not to swallow the hatch's edge in the 3x3
+  // derivatives.
+  s.body = 140;
   CHECK(ringIoU(s) >= 0.8);
 }
 
