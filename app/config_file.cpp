@@ -76,6 +76,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"second_look", "canny_high", &o.secondLook.cannyHigh},
       {"second_look", "noise_factor", &o.secondLook.noiseFactor},
       {"second_look", "min_arc_length", &o.secondLook.minArcLength},
+      {"second_look", "grouping_share", &o.secondLook.groupingShare},
       {"second_look", "small_ring_share", &o.secondLook.smallRingShare},
       {"second_look", "require_partner", &o.secondLook.requirePartner},
       {"selection", "min_ring_semi_axis", &o.selection.minRingSemiAxis},

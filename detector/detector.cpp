@@ -78,6 +78,9 @@ std::string SecondLookOptions::Check() const {
     return "second_look.canny_low must be > 0 and <= second_look.canny_high";
   }
   if (!(noiseFactor >= 0)) return "second_look.noise_factor must be >= 0";
+  if (!(groupingShare > 0 && groupingShare <= 1)) {
+    return "second_look.grouping_share must be in (0, 1]";
+  }
   if (!(smallRingShare >= 0 && smallRingShare < 1)) {
     return "second_look.small_ring_share must be in [0, 1)";
   }
@@ -117,6 +120,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   mode_ = mode;
   ArcOptions arcOptions = options_.arcs;
   arcOptions.keepBrightInside = arcOptions.keepBrightInside && mode == DetectMode::All;
+  grouping_ = options_.grouping;
   search(image, options_.edges, arcOptions, &result.ms);
   select(&result);
 
@@ -136,6 +140,10 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
     faint.cannyLow = std::min(faint.cannyHigh, std::max(look.cannyLow, 0.45 * noise));
     if (faint.cannyHigh < options_.edges.cannyHigh) {
       arcOptions.minLength = std::min(arcOptions.minLength, look.minArcLength);
+      // Fainter edges bring many more arcs of texture: the grouping gets a share of its bounds.
+      grouping_.maxPairs = std::max(1, int(look.groupingShare * grouping_.maxPairs));
+      grouping_.maxTriplets = std::max(1, int(look.groupingShare * grouping_.maxTriplets));
+      grouping_.maxPairFits = int(look.groupingShare * grouping_.maxPairFits);
       candidates_.clear();
       result.ellipses.clear();
       search(image, faint, arcOptions, &result.ms, /*sameDerivatives=*/true);
@@ -176,7 +184,7 @@ void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOption
   ms->arcs += msSince(t);
 
   t = Clock::now();
-  findTriplets(arcs_, options_.grouping, &groupingScratch_, &triplets_);
+  findTriplets(arcs_, grouping_, &groupingScratch_, &triplets_);
   ms->grouping += msSince(t);
 
   evaluateCandidates(ms);
@@ -291,7 +299,7 @@ bool EllipseDetector::inOneCandidate(int arc1, int arc2) const {
 void EllipseDetector::evaluateCandidates(StageTimes* ms) {
   for (const ArcTriplet& triplet : triplets_) evaluateGroup(triplet.arcs, 3, ms);
   // Two-arc groups reach ellipses that occlusion or small size left with fewer quarters.
-  int budget = options_.grouping.maxPairFits;
+  int budget = grouping_.maxPairFits;
   for (const auto& pairs : groupingScratch_.pairs) {
     for (const ArcPair& p : pairs) {
       if (budget-- <= 0) return;

@@ -46,6 +46,8 @@ struct SecondLookOptions {
   double noiseFactor = 4.0;
   // T_p of the second look.
   int minArcLength = 7;
+  // The second look's grouping bounds (pairs, triplets, pair fits), as a share of the first's.
+  double groupingShare = 0.25;
   // Also taken when the first look's ring is smaller than this share of the frame's short
   // side and darkness lies around it (it may be a marker inside a hatch too faint for the
   // first look).
@@ -121,6 +123,7 @@ class EllipseDetector {
   bool inOneCandidate(int arc1, int arc2) const;
 
   DetectorOptions options_;
+  GroupingOptions grouping_;            // of the look in progress
   DetectMode mode_ = DetectMode::Ring;  // of the detect() in progress
   EdgeMap edges_;
   ArcSet arcs_;
