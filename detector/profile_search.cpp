@@ -214,6 +214,8 @@ bool searchAlongNormals(const cv::Mat& image, const Ellipse& predicted, Polarity
   out->arcScore = support;
   out->support = support;
   out->tightSupport = static_cast<double>(tight) / counts.inside;
+  // What the detections line reports as seen: the samples that found the boundary, of all.
+  out->visibleShare = static_cast<double>(within) / counts.samples;
   out->quality = candidateQuality(out->arcScore, out->support, out->tightSupport);
   out->arcs = {0, 1, 2, 3};
   out->arcCount = 4;

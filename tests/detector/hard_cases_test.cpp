@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "detector/detector.h"
+#include "detector/tracking.h"
 #include "synth/hard_scene.h"
 
 namespace {
@@ -137,4 +138,33 @@ TEST_CASE("the visible part: an occluder's gaps are explained, a partial circle'
                                           {}, &scratch);
   CHECK(c.explainedGaps == 0);
   CHECK(c.support < 0.75);
+}
+
+TEST_CASE("a tracked video keeps the ring while an arm crosses it, and says how much it saw",
+          "[hard]") {
+  dockring::RingTracker tracker;
+  double leastSeen = 1.0;
+  int found = 0, frames = 0;
+  for (int i = 0; i < 14; ++i) {
+    HardSceneSpec s = ringSpec(HardCondition::Bar);
+    s.seed = 100 + i;
+    if (i >= 3) {  // the arm sweeps from left to right across the ring, frame by frame
+      HardOccluder arm;
+      arm.shape = HardOccluder::Shape::Bar;
+      const double x = 180 + 24 * (i - 3);
+      arm.from = {x - 60, 0};
+      arm.to = {x + 60, 480};
+      arm.radius = 16;
+      arm.grey = 130;
+      s.occluders.push_back(arm);
+    }
+    const dockring::HardScene scene = dockring::renderHardScene(s);
+    const auto d = tracker.track(scene.image);
+    ++frames;
+    if (d.ellipses.empty()) continue;
+    if (dockring::ellipseIoU(d.ellipses[0].ellipse, *scene.truth) >= 0.8) ++found;
+    if (i >= 3) leastSeen = std::min(leastSeen, d.ellipses[0].visibleShare);
+  }
+  CHECK(found == frames);
+  CHECK(leastSeen < 0.95);
 }
