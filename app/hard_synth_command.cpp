@@ -50,15 +50,9 @@ nlohmann::ordered_json hardTruthLine(const std::string& image, const HardScene& 
 }  // namespace
 
 int runHardSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
-  std::error_code ec;
-  fs::create_directories(args.outDir, ec);
   const std::string truthPath = (fs::path(args.outDir) / "truth.jsonl").string();
-  std::ofstream truth(truthPath);
-  if (!truth) {
-    err << "dockring synth: cannot write " << truthPath << " ("
-        << (ec ? ec.message() : std::string("not writable")) << ")\n";
-    return 1;
-  }
+  std::ofstream truth;
+  if (!openTruthFile(args.outDir, &truth, err)) return 1;
   const int total = args.hardRings + args.approach.negatives;
   for (int i = 0; i < total; ++i) {
     const HardScene scene = renderHardScene(hardSceneSpec(args.approach.seed, i, args.hardRings));

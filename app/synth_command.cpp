@@ -61,17 +61,22 @@ cv::Size evenSize(cv::Size s) {
 
 }  // namespace
 
+bool openTruthFile(const std::string& outDir, std::ofstream* truth, std::ostream& err) {
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  const std::string path = (fs::path(outDir) / "truth.jsonl").string();
+  truth->open(path);
+  if (*truth) return true;
+  err << "dockring synth: cannot write " << path << " ("
+      << (ec ? ec.message() : std::string("not writable")) << ")\n";
+  return false;
+}
+
 int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
   const ApproachOptions& o = args.approach;
-  std::error_code ec;
-  fs::create_directories(args.outDir, ec);
   const std::string truthPath = (fs::path(args.outDir) / "truth.jsonl").string();
-  std::ofstream truth(truthPath);
-  if (!truth) {
-    err << "dockring synth: cannot write " << truthPath << " ("
-        << (ec ? ec.message() : std::string("not writable")) << ")\n";
-    return 1;
-  }
+  std::ofstream truth;
+  if (!openTruthFile(args.outDir, &truth, err)) return 1;
   cv::VideoWriter video;
   const cv::Size frameSize(o.width, o.height);
   if (!args.mp4.empty()) {

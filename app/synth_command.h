@@ -1,6 +1,7 @@
 // `dockring synth`: renders a simulated docking approach with exact truth.
 #pragma once
 
+#include <fstream>
 #include <iosfwd>
 #include <string>
 
@@ -19,6 +20,10 @@ struct SynthArgs {
 
 // Parses "WxH" (both 16..8192); false otherwise.
 bool parseSize(const std::string& text, int* width, int* height);
+
+// Creates `outDir` and opens its truth.jsonl into `truth`; false with a one-line error naming
+// the file and the reason.
+bool openTruthFile(const std::string& outDir, std::ofstream* truth, std::ostream& err);
 
 // Writes DIR/NNNN.png, DIR/truth.jsonl and the MP4; returns 0, or 1 with a one-line error when
 // an output cannot be written (checked before any frame is rendered).

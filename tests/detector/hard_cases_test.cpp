@@ -49,6 +49,17 @@ bool anyRing(const HardSceneSpec& spec) {
   return !detector.detect(scene.image, dockring::DetectMode::Ring).ellipses.empty();
 }
 
+// A grey arm from the top-left corner across the ring, of half width `radius`.
+HardOccluder diagonalBar(double radius) {
+  HardOccluder bar;
+  bar.shape = HardOccluder::Shape::Bar;
+  bar.from = {0, 0};
+  bar.to = {640, 560};
+  bar.radius = radius;
+  bar.grey = 130;
+  return bar;
+}
+
 HardSceneSpec negativeSpec(HardNegative kind, double param) {
   HardSceneSpec s = ringSpec(HardCondition::Clean);
   s.negative = kind;
@@ -61,12 +72,7 @@ HardSceneSpec negativeSpec(HardNegative kind, double param) {
 
 TEST_CASE("a bar across a fifth of the ring: found, with the share seen reported", "[hard]") {
   HardSceneSpec s = ringSpec(HardCondition::Bar);
-  HardOccluder bar;
-  bar.shape = HardOccluder::Shape::Bar;
-  bar.from = {0, 0};
-  bar.to = {640, 560};
-  bar.grey = 130;
-  s.occluders.push_back(bar);
+  s.occluders.push_back(diagonalBar(0));
   growUntilVisible(&s, 0.8, &HardOccluder::radius);
   double visible = 0;
   CHECK(ringIoU(s, &visible) >= 0.8);
@@ -113,13 +119,7 @@ TEST_CASE("crescents, partial circles, bolt circles and bright disks are not the
 TEST_CASE("the visible part: an occluder's gaps are explained, a partial circle's are not",
           "[hard]") {
   HardSceneSpec s = ringSpec(HardCondition::Bar);
-  HardOccluder bar;
-  bar.shape = HardOccluder::Shape::Bar;
-  bar.from = {0, 0};
-  bar.to = {640, 560};
-  bar.radius = 18;
-  bar.grey = 130;
-  s.occluders.push_back(bar);
+  s.occluders.push_back(diagonalBar(18));
   s.degradation.noiseSigma = 0;
   dockring::EdgeMap edges;
   dockring::detectEdges(dockring::renderHardScene(s).image, {}, &edges);
