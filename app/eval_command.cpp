@@ -117,7 +117,10 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
     if (binned) out << formatBins(bins);
   }
   if (!args.plot.empty()) {
-    if (!plotSequence(frames, args.plot, &error)) {
+    // The yardstick's stills are no sequence: their plot is the bins.
+    const bool plotted =
+        binned ? plotBins(bins, args.plot, &error) : plotSequence(frames, args.plot, &error);
+    if (!plotted) {
       err << "dockring eval: " << error << "\n";
       return 2;
     }

@@ -149,7 +149,9 @@ int main(int argc, char** argv) {
   eval->add_option("dir", evalArgs.datasetDir, "The data set's folder (with --dataset)");
   eval->add_option("--detections", evalArgs.detections, "JSON lines from detect or run")
       ->required();
-  eval->add_option("--plot", evalArgs.plot, "PNG: found rate by ring size, centre error by frame");
+  eval->add_option("--plot", evalArgs.plot,
+                   "PNG: found rate by ring size and centre error by frame (a sequence), or "
+                   "found rate per bin (a synth --hard yardstick)");
   eval->add_flag("--json", evalArgs.json, "Print the metrics as one JSON object");
 
   dockring::SynthArgs synthArgs;

@@ -1,5 +1,6 @@
 # Scoring detections against truth: data set readers, the matching protocol, sequence metrics.
 add_library(dockring_eval
+  bins_plot.cpp
   condition_bins.cpp
   dataset.cpp
   detections_file.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -31,6 +32,16 @@ std::string binLabel(double value, const std::vector<double>& edges, const char*
   return text;
 }
 
+// Where a bin label sorts: "< a" first, "a-b" by a, ">= a" after them, names (conditions,
+// "motion") last.
+double labelOrder(const std::string& label) {
+  if (label.rfind("< ", 0) == 0) return -1.0;
+  if (label.rfind(">= ", 0) == 0) return 1e9;
+  char* end = nullptr;
+  const double value = std::strtod(label.c_str(), &end);
+  return end != label.c_str() ? value : 2e9;
+}
+
 // Bins in first-seen order within fixed group order, so the table reads the same every run.
 class Bins {
  public:
@@ -53,8 +64,10 @@ class Bins {
       for (const BinCount& b : bins_) {
         if (b.group == g) group.push_back(b);
       }
-      std::sort(group.begin(), group.end(),
-                [](const BinCount& x, const BinCount& y) { return x.label < y.label; });
+      std::sort(group.begin(), group.end(), [](const BinCount& x, const BinCount& y) {
+        return std::make_pair(labelOrder(x.label), x.label) <
+               std::make_pair(labelOrder(y.label), y.label);
+      });
       out.insert(out.end(), group.begin(), group.end());
     }
     return out;

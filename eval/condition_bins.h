@@ -31,6 +31,9 @@ std::string formatBins(const std::vector<BinCount>& bins);
 
 nlohmann::ordered_json binsToJson(const std::vector<BinCount>& bins);
 
+// Writes the bins as a bar chart (PNG); false with `error` set when it cannot be written.
+bool plotBins(const std::vector<BinCount>& bins, const std::string& path, std::string* error);
+
 // True when the detection is the truth (IoU >= 0.8): the one found criterion of eval.
 bool isFound(const FrameOutcome& f);
 

@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "eval/plot_file.h"
 #include "eval/sequence_metrics.h"
 
 namespace dockring {
@@ -100,15 +101,7 @@ bool plotSequence(const std::vector<FrameOutcome>& frames, const std::string& pa
   cv::Mat img(760, 900, CV_8UC3, cv::Scalar(255, 255, 255));
   drawFoundBySize(frames, img, cv::Rect(70, 50, 800, 280));
   drawCentreErrors(frames, img, cv::Rect(70, 430, 800, 270));
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, img);
-  } catch (const cv::Exception& e) {
-    *error = path + ": " + e.msg;
-    return false;
-  }
-  if (!ok) *error = path + ": cannot write the plot";
-  return ok;
+  return writePlotImage(img, path, error);
 }
 
 }  // namespace dockring

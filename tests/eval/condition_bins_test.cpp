@@ -1,5 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+
 #include "eval/condition_bins.h"
 
 namespace {
@@ -53,4 +57,41 @@ TEST_CASE("outcomes are counted per condition, bin and distractor") {
   CHECK(find(bins, "negative", "crescent")->hits == 1);
   CHECK(dockring::formatBins(bins).find("| negative | crescent | 1 | 1 | 100.0 % |") !=
         std::string::npos);
+}
+
+TEST_CASE("bins sort by their numbers and plot as bars, false alarms in red") {
+  std::vector<dockring::TruthRecord> truth(3);
+  std::vector<dockring::FrameOutcome> frames(3);
+  const double contrasts[2] = {90, 12};
+  for (int i = 0; i < 2; ++i) {
+    truth[i].ellipse = dockring::Ellipse{100, 100, 30, 20, 0.2};
+    truth[i].contrast = contrasts[i];
+    frames[i].truth = truth[i].ellipse;
+    frames[i].detection = truth[i].ellipse;
+  }
+  truth[2].negative = "crescent";
+  frames[2].detection = dockring::Ellipse{50, 50, 10, 10, 0};
+  const auto bins = dockring::binOutcomes(truth, frames);
+  std::vector<std::string> contrast;
+  for (const auto& b : bins) {
+    if (b.group == "contrast") contrast.push_back(b.label);
+  }
+  CHECK(contrast == std::vector<std::string>{"< 20 grey", ">= 80 grey"});
+
+  const auto path = std::filesystem::temp_directory_path() / "dockring_bins_plot_test.png";
+  std::string error;
+  REQUIRE(dockring::plotBins(bins, path.string(), &error));
+  const cv::Mat img = cv::imread(path.string());
+  std::filesystem::remove(path);
+  REQUIRE(!img.empty());
+  int red = 0;
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+      red += p[2] > 180 && p[0] < 80 && p[1] < 80;
+    }
+  }
+  CHECK(red > 100);  // the crescent's 100 % false-alarm bar
+  CHECK_FALSE(dockring::plotBins(bins, "/no/such/dir/plot.png", &error));
+  CHECK(error.find("/no/such/dir/plot.png") != std::string::npos);
 }
