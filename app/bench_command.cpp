@@ -73,13 +73,7 @@ int runBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   std::vector<FrameTruth> truths;
   if (!loadFrames(args, &frames, &truths, err)) return 2;
   BenchOptions o;
-  if (!args.config.empty()) {
-    const std::string problem = loadConfigFile(args.config, &o.detector);
-    if (!problem.empty()) {
-      err << "dockring bench: " << problem << "\n";
-      return 2;
-    }
-  }
+  if (!loadCommandConfig("bench", args.config, &o.detector, err)) return 2;
   o.repetitions = args.repetitions;
   o.mode = args.all ? DetectMode::All : DetectMode::Ring;
   // Single thread for detector and baselines alike: the figures compare algorithms, not pools.

@@ -156,4 +156,13 @@ std::string loadConfigFile(const std::string& path, DetectorOptions* options) {
   return problem.empty() ? "" : path + ": " + problem;
 }
 
+bool loadCommandConfig(const std::string& command, const std::string& path,
+                       DetectorOptions* options, std::ostream& err) {
+  if (path.empty()) return true;
+  const std::string problem = loadConfigFile(path, options);
+  if (problem.empty()) return true;
+  err << "dockring " << command << ": " << problem << "\n";
+  return false;
+}
+
 }  // namespace dockring

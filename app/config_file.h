@@ -1,6 +1,7 @@
 // The detector's options as a JSON file: {"edges": {"canny_low": 40, ...}, "arcs": {...}, ...}.
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,5 +19,10 @@ std::string applyConfig(const nlohmann::json& config, DetectorOptions* options);
 
 // Reads the JSON file at `path` and applies it; the error names the file.
 std::string loadConfigFile(const std::string& path, DetectorOptions* options);
+
+// A command's --config: nothing to do for an empty `path`, else loadConfigFile; false after
+// writing "dockring COMMAND: <problem>" to `err`.
+bool loadCommandConfig(const std::string& command, const std::string& path,
+                       DetectorOptions* options, std::ostream& err);
 
 }  // namespace dockring

@@ -70,13 +70,7 @@ bool writeAnnotated(const std::string& dir, const std::string& imagePath, const 
 
 int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
   DetectorOptions options;
-  if (!args.config.empty()) {
-    const std::string problem = loadConfigFile(args.config, &options);
-    if (!problem.empty()) {
-      err << "dockring detect: " << problem << "\n";
-      return 2;
-    }
-  }
+  if (!loadCommandConfig("detect", args.config, &options, err)) return 2;
   if (args.printConfig) {
     out << optionsToJson(options).dump(2) << "\n";
     return 0;

@@ -91,13 +91,7 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
     return 2;
   }
   PipelineOptions pipeline;
-  if (!args.config.empty()) {
-    const std::string problem = loadConfigFile(args.config, &pipeline.detector);
-    if (!problem.empty()) {
-      err << "dockring run: " << problem << "\n";
-      return 2;
-    }
-  }
+  if (!loadCommandConfig("run", args.config, &pipeline.detector, err)) return 2;
   pipeline.mode = args.all ? DetectMode::All : DetectMode::Ring;
   pipeline.track = !args.all && !args.noTrack;
   pipeline.maxFrames = args.frames;

@@ -60,13 +60,7 @@ std::string report(const std::vector<TruthRecord>& truth, const std::vector<Fram
 
 int runYardstick(const YardstickArgs& args, std::ostream& out, std::ostream& err) {
   DetectorOptions options;
-  if (!args.config.empty()) {
-    const std::string problem = loadConfigFile(args.config, &options);
-    if (!problem.empty()) {
-      err << "dockring yardstick: " << problem << "\n";
-      return 2;
-    }
-  }
+  if (!loadCommandConfig("yardstick", args.config, &options, err)) return 2;
   std::string error;
   const auto truth = readTruthJsonl((fs::path(args.dir) / "truth.jsonl").string(), &error);
   if (!error.empty() || truth.empty()) {
