@@ -27,7 +27,7 @@ if(DOCKRING_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d
   OPTIONAL_COMPONENTS ximgproc)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -39,6 +39,7 @@ pkg_check_modules(LIBV4L IMPORTED_TARGET GLOBAL libv4l2 libv4lconvert)
 pkg_check_modules(ARAVIS IMPORTED_TARGET GLOBAL aravis-0.8)
 
 add_subdirectory(detector)
+add_subdirectory(pose)
 add_subdirectory(eval)
 add_subdirectory(synth)
 add_subdirectory(capture)

@@ -3,6 +3,7 @@ set(DOCKRING_DATASETS_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets" CACHE PATH
   "The shared public data sets the tests read")
 add_subdirectory(detector)
 add_subdirectory(eval)
+add_subdirectory(pose)
 add_subdirectory(app)
 add_subdirectory(synth)
 add_subdirectory(bench)
