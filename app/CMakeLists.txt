@@ -1,6 +1,7 @@
 add_library(dockring_app STATIC
   annotate_command.cpp
   bench_command.cpp
+  camera_file.cpp
   config_file.cpp
   default_run.cpp
   demo_scene.cpp
@@ -9,6 +10,7 @@ add_library(dockring_app STATIC
   detection_json.cpp
   eval_command.cpp
   pipeline.cpp
+  pose_json.cpp
   render_session.cpp
   run_command.cpp
   hard_synth_command.cpp
@@ -18,7 +20,7 @@ add_library(dockring_app STATIC
 target_include_directories(dockring_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dockring_app PRIVATE
   DOCKRING_RECORDINGS_DIR="${PROJECT_SOURCE_DIR}/recordings")
-target_link_libraries(dockring_app PUBLIC dockring_bench dockring_capture dockring_detector dockring_eval dockring_synth dockring_ui opencv_videoio opencv_imgcodecs
+target_link_libraries(dockring_app PUBLIC dockring_bench dockring_capture dockring_detector dockring_eval dockring_pose dockring_synth dockring_ui opencv_videoio opencv_imgcodecs
   nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(dockring main.cpp)

@@ -6,8 +6,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "app/camera_file.h"
 #include "app/config_file.h"
 #include "app/detection_json.h"
+#include "app/pose_json.h"
 #include "detector/detector.h"
 #include "detector/tracking.h"
 #include "ui/overlay.h"
@@ -66,6 +68,18 @@ bool writeAnnotated(const std::string& dir, const std::string& imagePath, const 
   return writeImageFile(out, frame);
 }
 
+// Each ellipse's pose into its JSON; a sequence (--track) keeps continuity between images, taken
+// as frames 1/30 s apart (stills carry no time, so no closing speed is claimed).
+void addPoses(const cv::Mat& image, const Detection& d, bool sequence, int frameIndex,
+              PoseTrack* poses, nlohmann::ordered_json* line) {
+  for (size_t i = 0; i < d.ellipses.size(); ++i) {
+    if (!sequence || i > 0) poses->reset();
+    const auto pose = poses->update(image, d.ellipses[i], frameIndex / 30.0);
+    (*line)["ellipses"][i]["pose"] =
+        pose ? poseToJson(*pose, std::nullopt) : nlohmann::ordered_json(nullptr);
+  }
+}
+
 }  // namespace
 
 int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
@@ -83,11 +97,14 @@ int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
     err << "dockring detect: --track follows the docking ring; it does not combine with --all\n";
     return 2;
   }
+  std::optional<PoseTrack> poses;
+  if (!openPoseTrack("detect", args.camera, args.ringRadius, err, &poses)) return 2;
   EllipseDetector detector(options);
   RingTracker tracker(options);
   const DetectMode mode = args.all ? DetectMode::All : DetectMode::Ring;
   const ArcSet noArcs;
   int failures = 0;
+  int frameIndex = 0;
   for (const std::string& path : args.images) {
     std::string error;
     const cv::Mat image = readImage(path, &error);
@@ -96,9 +113,18 @@ int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
       ++failures;
       continue;
     }
+    std::string mismatch;
+    bool scaled = false;
+    if (poses && !poses->matchFrame(image.size(), &mismatch, &scaled)) {
+      out << nlohmann::ordered_json{{"image", path}, {"error", mismatch}}.dump() << "\n";
+      ++failures;
+      continue;
+    }
+    if (scaled) err << "note: " << path << ": intrinsics scaled to the frame's size\n";
     const Detection d = args.track ? tracker.track(image) : detector.detect(image, mode);
     auto line = detectionToJson(path, image.cols, image.rows, d);
     if (args.track) line["search"] = trackSearchName(tracker.answeredBy());
+    if (poses) addPoses(image, d, args.track, ++frameIndex, &*poses, &line);
     out << line.dump() << "\n";
     // Arcs found in a window are in the window's coordinates: only the ellipse is drawn then.
     const ArcSet& arcs = !args.track                                   ? detector.arcs()

@@ -15,6 +15,8 @@ struct DetectArgs {
   std::string drawDir;       // when set, an annotated PNG per image goes there
   bool printConfig = false;  // print every option with its value instead of detecting
   bool track = false;        // the images are a sequence: search around the last ring first
+  std::string camera;        // calibration file: each ellipse gains its pose
+  double ringRadius = 0;     // the ring's inner radius, metres (with camera)
   std::vector<std::string> images;
 };
 

@@ -93,13 +93,20 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   std::vector<FrameOutcome> frames;
+  std::vector<PoseSample> poses;
   for (const TruthRecord& r : truth) {
-    auto it = dets.find(fs::path(r.image).filename().string());
+    const std::string name = fs::path(r.image).filename().string();
+    auto it = dets.find(name);
     FrameOutcome f;
     f.truth = r.ellipse;
     f.processed = it != dets.end();
     if (f.processed && !it->second.empty()) f.detection = it->second.front();
     frames.push_back(f);
+    const auto pose = file.poseByImage.find(name);
+    if (r.pose && r.ellipse && f.detection && pose != file.poseByImage.end() &&
+        ellipseIoU(*f.detection, *r.ellipse) >= 0.8) {
+      poses.push_back({*r.pose, pose->second.first, pose->second.second, r.ellipse->a});
+    }
   }
   const SequenceMetrics m = summarizeSequence(frames);
   const std::vector<BinCount> bins = binOutcomes(truth, frames);
@@ -110,11 +117,13 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
     auto j = sequenceMetricsToJson(m);
     j["mean_total_ms"] = mean(file.totalMs);
     if (binned) j["bins"] = binsToJson(bins);
+    if (!poses.empty()) j["pose"] = poseReportToJson(summarizePoses(poses));
     out << j.dump() << "\n";
   } else {
     out << formatSequenceMetrics(m) << "mean detection time " << mean(file.totalMs)
         << " ms per frame (ms.total)\n";
     if (binned) out << formatBins(bins);
+    if (!poses.empty()) out << formatPoseReport(summarizePoses(poses));
   }
   if (!args.plot.empty()) {
     // The yardstick's stills are no sequence: their plot is the bins.

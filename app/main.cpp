@@ -136,6 +136,10 @@ int main(int argc, char** argv) {
                    "Print every option with its value and exit");
   detect->add_flag("--track", detectArgs.track,
                    "The images are a sequence: search around the last ring first");
+  detect->add_option("--camera", detectArgs.camera,
+                     "Camera calibration (OpenCV or ROS YAML/XML): each ellipse gains its pose");
+  detect->add_option("--ring-radius", detectArgs.ringRadius,
+                     "Inner radius of the ring, metres (with --camera)");
   detect->add_option("images", detectArgs.images, "Image files");
 
   std::string demoOut = "dockring_demo.png";
@@ -165,6 +169,8 @@ int main(int argc, char** argv) {
   synth->add_option("--negatives", synthArgs.approach.negatives, "Frames without the ring")
       ->check(CLI::NonNegativeNumber);
   synth->add_option("--mp4", synthArgs.mp4, "Also write the sequence as an H.264 MP4");
+  synth->add_option("--camera-out", synthArgs.cameraOut,
+                    "Write the simulated camera as an OpenCV calibration file (YAML or XML)");
   synth
       ->add_option("--hard", synthArgs.hardRings,
                    "The hard yardstick instead: this many ring stills, one condition each in "

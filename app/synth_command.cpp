@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "app/camera_file.h"
 #include "app/detect_command.h"
 #include "synth/synth_sequence.h"
 
@@ -41,7 +42,11 @@ nlohmann::ordered_json truthLine(const std::string& image, const SynthFrame& f, 
     j["ellipse"] = nullptr;
   }
   j["ring_radius_m"] = ringRadius;
-  j["pose"] = {{"distance_m", f.pose.centre.norm()},
+  const Eigen::Vector3d n = faceNormal(f.pose);
+  j["pose"] = {{"position", {f.pose.centre.x(), f.pose.centre.y(), f.pose.centre.z()}},
+               {"range", f.pose.centre.norm()},
+               {"normal", {n.x(), n.y(), n.z()}},
+               {"distance_m", f.pose.centre.norm()},
                {"centre_m", {f.pose.centre.x(), f.pose.centre.y(), f.pose.centre.z()}},
                {"tilt_deg", f.pose.tiltDeg},
                {"roll_deg", f.pose.rollDeg},
@@ -92,6 +97,17 @@ int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
     }
   }
   const SynthSequence sequence(o);
+  if (!args.cameraOut.empty()) {
+    CameraModel camera;
+    camera.K = cameraMatrix(planApproach(o).front(), o.width, o.height);
+    camera.width = o.width;
+    camera.height = o.height;
+    std::string error;
+    if (!writeCameraFile(args.cameraOut, camera, &error)) {
+      err << "dockring synth: cannot write " << args.cameraOut << " (" << error << ")\n";
+      return 1;
+    }
+  }
   for (int i = 0; i < sequence.size(); ++i) {
     const SynthFrame f = sequence.frame(i);
     char name[32];

@@ -12,6 +12,7 @@ namespace dockring {
 struct SynthArgs {
   std::string outDir;        // PNG frames and truth.jsonl go here (created if missing)
   std::string mp4;           // optional: the sequence as an H.264 MP4 too
+  std::string cameraOut;     // optional: the simulated camera as OpenCV's calibration file
   ApproachOptions approach;  // frames, negatives, seed, size
   // > 0: the hard yardstick instead: this many ring stills (conditions in turn) and
   // approach.negatives ring-free stills, of mixed sizes (--size is ignored).

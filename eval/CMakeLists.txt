@@ -5,6 +5,7 @@ add_library(dockring_eval
   dataset.cpp
   detections_file.cpp
   matching.cpp
+  pose_metrics.cpp
   sequence_metrics.cpp
   sequence_plot.cpp
 )

@@ -91,6 +91,10 @@ std::string readYardstickFields(const nlohmann::json& j, TruthRecord* r) {
       !number("blur_sigma", &r->blurSigma) || !number("motion_px", &r->motionPx)) {
     return "visible_share, contrast, blur_sigma and motion_px must be finite numbers";
   }
+  if (j.contains("pose")) {
+    PoseValue pose;
+    if (parsePoseValue(j.at("pose"), &pose)) r->pose = pose;
+  }
   if (j.contains("condition")) r->condition = j.at("condition").get<std::string>();
   if (j.contains("negative")) r->negative = j.at("negative").get<std::string>();
   if (j.contains("partner") && !j.at("partner").is_null()) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "detector/ellipse_geometry.h"
+#include "eval/pose_metrics.h"
 
 namespace dockring {
 
@@ -43,6 +44,7 @@ struct TruthRecord {
   std::optional<double> contrast;      // grey levels across the boundary
   std::optional<double> blurSigma;     // defocus sigma, pixels
   std::optional<double> motionPx;      // motion blur length, pixels
+  std::optional<PoseValue> pose;       // the simulated approach's exact ring pose
 };
 
 // Reads a truth.jsonl file; sets `error` (naming the file and line) on failure.

@@ -28,6 +28,15 @@ bool parseDetectionsJsonl(std::istream& in, const std::string& name, DetectionsF
                            e.at("angle").get<double>() * M_PI / 180.0};
           if (!isProperEllipse(el))
             return "an ellipse needs a finite centre and positive finite axes";
+          if (list.empty() && e.contains("pose")) {
+            const auto& pose = e.at("pose");
+            PoseValue preferred, alternative;
+            if (parsePoseValue(pose, &preferred) && pose.contains("alternative") &&
+                parsePoseValue(pose.at("alternative"), &alternative)) {
+              file->poseByImage[std::filesystem::path(image).filename().string()] = {preferred,
+                                                                                     alternative};
+            }
+          }
           list.push_back(el);
         }
         return "";

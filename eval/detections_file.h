@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "detector/ellipse_geometry.h"
+#include "eval/pose_metrics.h"
 
 namespace dockring {
 
@@ -14,6 +15,8 @@ namespace dockring {
 struct DetectionsFile {
   std::map<std::string, std::vector<Ellipse>> byImage;
   std::vector<double> totalMs;  // ms.total of each line that has one
+  // The first ellipse's pose (preferred, alternative) where the line has one.
+  std::map<std::string, std::pair<PoseValue, PoseValue>> poseByImage;
 };
 
 // Parses detection lines from `in`; `name` is the file named in errors ("NAME:LINE: reason").

@@ -3,6 +3,7 @@
 add_library(dockring_pose
   camera_model.cpp
   circle_pose.cpp
+  pose_track.cpp
   ring_pose.cpp
 )
 target_include_directories(dockring_pose PUBLIC ${PROJECT_SOURCE_DIR})

@@ -76,10 +76,20 @@ std::vector<ApproachPose> planApproach(const ApproachOptions& o) {
   return poses;
 }
 
-Eigen::Matrix3d planeToImage(const ApproachPose& p, int width, int height) {
+Eigen::Matrix3d cameraMatrix(const ApproachPose& p, int width, int height) {
   Eigen::Matrix3d k;
   // Pixel centres at integer coordinates: the principal point at ((w-1)/2, (h-1)/2).
   k << p.focalPx, 0, (width - 1) / 2.0, 0, p.focalPx, (height - 1) / 2.0, 0, 0, 1;
+  return k;
+}
+
+Eigen::Vector3d faceNormal(const ApproachPose& p) {
+  const Eigen::Vector3d n = p.axisU.cross(p.axisV).normalized();
+  return n.dot(p.centre) > 0 ? -n : n;
+}
+
+Eigen::Matrix3d planeToImage(const ApproachPose& p, int width, int height) {
+  const Eigen::Matrix3d k = cameraMatrix(p, width, height);
   Eigen::Matrix3d rt;
   rt.col(0) = p.axisU;
   rt.col(1) = p.axisV;

@@ -38,6 +38,12 @@ struct ApproachPose {
 // The whole approach, deterministic for options.seed.
 std::vector<ApproachPose> planApproach(const ApproachOptions& options);
 
+// The pinhole intrinsics of the simulated camera for frames of width x height.
+Eigen::Matrix3d cameraMatrix(const ApproachPose& pose, int width, int height);
+
+// The ring face's unit normal, pointing toward the camera (normal . centre < 0).
+Eigen::Vector3d faceNormal(const ApproachPose& pose);
+
 // Maps plane coordinates (u, v, 1), metres, to homogeneous image coordinates.
 Eigen::Matrix3d planeToImage(const ApproachPose& pose, int width, int height);
 

@@ -1,0 +1,49 @@
+// The ring's pose over a video: the camera matched to the frames' size, the solution chosen by
+// continuity with the track's last pose, and the closing speed from the recent ranges.
+#pragma once
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include <opencv2/core.hpp>
+
+#include "pose/ring_pose.h"
+
+namespace dockring {
+
+class PoseTrack {
+ public:
+  // `camera` must pass Check() and `options` too.
+  PoseTrack(const CameraModel& camera, const RingPoseOptions& options);
+
+  // Matches the camera to frames of `size` (see cameraForFrame); false with the reason when it
+  // cannot. `scaled` becomes true on the call that first scaled the intrinsics.
+  bool matchFrame(cv::Size size, std::string* reason, bool* scaled);
+
+  // The pose of `ring` in `frame` (after matchFrame), `seconds` the frame's time. With a past
+  // pose within maxGapSeconds the solution nearer it comes first.
+  std::optional<RingPose> update(const cv::Mat& frame, const DetectedEllipse& ring, double seconds);
+
+  // Range rate over the recent poses, metres a second, positive approaching; none with fewer
+  // than three poses in the window.
+  std::optional<double> closingSpeed() const;
+
+  // Forgets the past (a cut, a new source).
+  void reset();
+
+  // Past poses older than this are not used for continuity or speed, seconds.
+  static constexpr double kMaxGapSeconds = 1.0;
+
+ private:
+  CameraModel calibration_, camera_;
+  cv::Size matched_;
+  bool scaledOnce_ = false;
+  RingPoseOptions options_;
+  std::optional<CirclePose> last_;
+  double lastSeconds_ = 0;
+  std::deque<std::pair<double, double>> ranges_;  // (seconds, range) of the recent poses
+};
+
+}  // namespace dockring
