@@ -79,6 +79,8 @@ int runAnnotate(const AnnotateArgs& args, const std::atomic<bool>* stop, std::os
     run.detections = (fs::path(args.outDir) / (stem + ".jsonl")).string();
     run.sinks = {"mp4:" + (fs::path(args.outDir) / (stem + ".annotated.mp4")).string()};
     run.config = args.config;
+    run.camera = args.camera;
+    run.ringRadius = args.ringRadius;
     run.noTrack = args.noTrack;
     run.quiet = true;
     rows.emplace_back();

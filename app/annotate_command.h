@@ -13,6 +13,8 @@ struct AnnotateArgs {
   std::vector<std::string> videos;
   std::string outDir;
   std::string config;       // JSON file of detector options
+  std::string camera;       // calibration file: each ellipse gains its pose
+  double ringRadius = 0;    // the ring's inner radius, metres (with camera)
   bool noTrack = false;     // full-frame search every frame
   bool progressBar = true;  // on a terminal; plain lines otherwise
 };

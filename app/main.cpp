@@ -81,6 +81,10 @@ void addRunOptions(CLI::App* run, dockring::RunArgs* a) {
   run->add_flag("--all", a->all, "Every ellipse instead of the docking ring");
   run->add_flag("--no-track", a->noTrack, "Search the full frame every frame");
   run->add_option("--config", a->config, "JSON file of detector options");
+  run->add_option("--camera", a->camera,
+                  "Camera calibration (OpenCV or ROS YAML/XML): each ellipse gains its pose");
+  run->add_option("--ring-radius", a->ringRadius,
+                  "Inner radius of the ring, metres (with --camera)");
   run->add_flag("--quiet", a->quiet, "No stats line each second");
   run->add_flag("--no-overlay", a->noOverlay, "Sinks get the frames without overlay");
   run->add_flag("--all-arcs", a->allArcs, "Draw every arc, coloured by quadrant");
@@ -217,6 +221,10 @@ int main(int argc, char** argv) {
       ->add_option("--out", annotateArgs.outDir, "Folder for <name>.annotated.mp4 and <name>.jsonl")
       ->required();
   annotate->add_option("--config", annotateArgs.config, "JSON file of detector options");
+  annotate->add_option("--camera", annotateArgs.camera,
+                       "Camera calibration (OpenCV or ROS YAML/XML): each ellipse gains its pose");
+  annotate->add_option("--ring-radius", annotateArgs.ringRadius,
+                       "Inner radius of the ring, metres (with --camera)");
   annotate->add_flag("--no-track", annotateArgs.noTrack, "Search the full frame every frame");
   annotate->add_flag("--no-progress{false}", annotateArgs.progressBar,
                      "No progress bar, plain lines only");

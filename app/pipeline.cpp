@@ -79,6 +79,26 @@ void copyArcs(const ArcSet& from, cv::Point offset, ArcSet* to) {
   }
 }
 
+// The poses of r's ellipses; false with `error` when the camera does not fit the frame. Only a
+// tracked ring keeps continuity (and a closing speed) from frame to frame.
+bool addPoses(PoseTrack* pose, bool tracking, FrameResult* r, std::string* error) {
+  std::string reason;
+  if (!pose->matchFrame(r->frame.image.size(), &reason, &r->poseScaled)) {
+    *error = "frame " + std::to_string(r->frame.sequence) + ": --camera: " + reason;
+    return false;
+  }
+  const double seconds =
+      r->frame.clock != FrameClock::None
+          ? r->frame.timestamp
+          : std::chrono::duration<double>(r->frame.received.time_since_epoch()).count();
+  for (size_t i = 0; i < r->detection.ellipses.size(); ++i) {
+    if (!tracking || i > 0) pose->reset();
+    r->poses.push_back(pose->update(r->frame.image, r->detection.ellipses[i], seconds));
+  }
+  if (tracking && !r->poses.empty() && r->poses[0]) r->closingSpeed = pose->closingSpeed();
+  return true;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -120,6 +140,7 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
   std::thread worker([&] {
     EllipseDetector detector(options.detector);
     RingTracker tracker(options.detector, options.tracking);
+    std::optional<PoseTrack> pose = options.pose;
     int64_t index = 0;
     while (std::optional<Captured> c = mailbox.take()) {
       FrameResult r;
@@ -138,6 +159,10 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
         break;
       }
       r.search = tracking ? tracker.answeredBy() : TrackSearch::Full;
+      if (pose && !addPoses(&*pose, tracking, &r, &detectError)) {
+        mailbox.close();
+        break;
+      }
       if (options.keepArcs) {
         copyArcs(tracking ? tracker.arcs() : detector.arcs(),
                  tracking ? tracker.arcsOffset() : cv::Point(), &r.arcs);

@@ -7,12 +7,14 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "capture/frame_source.h"
 #include "detector/detector.h"
 #include "detector/tracking.h"
+#include "pose/pose_track.h"
 
 namespace dockring {
 
@@ -25,6 +27,9 @@ struct PipelineOptions {
   double maxSeconds = 0;                    // stop after this long, 0 = no bound
   bool keepArcs = true;                     // copy the frame's arcs into each result (for drawing)
   const std::atomic<bool>* stop = nullptr;  // set elsewhere (a signal) to end the run
+  // With a calibrated camera (--camera, --ring-radius): each reported ellipse's pose, computed
+  // on the worker by a copy of this track. A frame the calibration does not fit ends the run.
+  std::optional<PoseTrack> pose;
 
   std::string Check() const;
 };
@@ -40,6 +45,11 @@ struct FrameResult {
   double latencyMs = 0;         // from leaving the source to the detection's end
   int64_t droppedSource = 0;    // frames the source lost so far (sequence gaps)
   int64_t droppedPipeline = 0;  // frames overwritten in the mailbox so far
+  // With options.pose: one per reported ellipse (none where the cone gave no pose), the ring's
+  // closing speed, and whether this frame first scaled the intrinsics to the frame's size.
+  std::vector<std::optional<RingPose>> poses;
+  std::optional<double> closingSpeed;
+  bool poseScaled = false;
 };
 
 // Once a second, over that second.

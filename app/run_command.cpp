@@ -10,8 +10,10 @@
 #include <mutex>
 #include <ostream>
 
+#include "app/camera_file.h"
 #include "app/config_file.h"
 #include "app/detection_json.h"
+#include "app/pose_json.h"
 #include "app/synth_command.h"
 #include "capture/reconnecting_source.h"
 
@@ -73,6 +75,11 @@ nlohmann::ordered_json runResultToJson(const FrameResult& r,
   const nlohmann::ordered_json detection =
       detectionToJson(frameName(r), r.frame.image.cols, r.frame.image.rows, r.detection);
   for (auto it = detection.begin(); it != detection.end(); ++it) j[it.key()] = it.value();
+  for (size_t i = 0; i < r.poses.size() && i < j["ellipses"].size(); ++i) {
+    j["ellipses"][i]["pose"] = r.poses[i]
+                                   ? poseToJson(*r.poses[i], i == 0 ? r.closingSpeed : std::nullopt)
+                                   : nlohmann::ordered_json(nullptr);
+  }
   return j;
 }
 
@@ -92,6 +99,7 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
   }
   PipelineOptions pipeline;
   if (!loadCommandConfig("run", args.config, &pipeline.detector, err)) return 2;
+  if (!openPoseTrack("run", args.camera, args.ringRadius, err, &pipeline.pose)) return 2;
   pipeline.mode = args.all ? DetectMode::All : DetectMode::Ring;
   pipeline.track = !args.all && !args.noTrack;
   pipeline.maxFrames = args.frames;
@@ -168,6 +176,7 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
   const RunSummary summary = runPipeline(
       *source, pipeline,
       [&](const FrameResult& r) {
+        if (r.poseScaled) err << "note: --camera: intrinsics scaled to the frames' size\n";
         if (detections.is_open()) {
           // Flushed per line: a crash or a kill later still leaves whole lines.
           detections << runResultToJson(r, start).dump() << "\n" << std::flush;

@@ -28,6 +28,8 @@ struct RunArgs {
   bool all = false;                   // every ellipse instead of the ring
   bool noTrack = false;               // full-frame search on every frame
   std::string config;                 // JSON file of detector options
+  std::string camera;                 // calibration file: each ellipse gains its pose
+  double ringRadius = 0;              // the ring's inner radius, metres (with camera)
   bool quiet = false;                 // no stats line each second
   bool noOverlay = false;             // sinks get the bare frames
   bool allArcs = false;               // draw every arc, not only the ring's

@@ -1,5 +1,5 @@
 # The ring's pose: camera model and undistortion (OpenCV calib3d), the circle's closed-form
-# poses (Eigen only), the ring's pose from its detection.
+# poses (Eigen only), the ring's pose from its detection, continuity over a video.
 add_library(dockring_pose
   camera_model.cpp
   circle_pose.cpp

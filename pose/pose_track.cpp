@@ -27,9 +27,10 @@ std::optional<RingPose> PoseTrack::update(const cv::Mat& frame, const DetectedEl
   std::optional<RingPose> pose = estimateRingPose(frame, ring, camera_, options_);
   if (!pose) return pose;
   const bool recent = last_ && seconds - lastSeconds_ <= kMaxGapSeconds && seconds >= lastSeconds_;
-  if (recent) preferContinuous(*last_, options_, &*pose);
+  if (recent) preferContinuous(*last_, lastAmbiguous_, options_, &*pose);
   if (!recent) ranges_.clear();
   last_ = pose->solutions[0].pose;
+  lastAmbiguous_ = pose->ambiguous;
   lastSeconds_ = seconds;
   ranges_.emplace_back(seconds, last_->position.norm());
   while (ranges_.size() > kSpeedWindow) ranges_.pop_front();

@@ -42,6 +42,7 @@ class PoseTrack {
   bool scaledOnce_ = false;
   RingPoseOptions options_;
   std::optional<CirclePose> last_;
+  bool lastAmbiguous_ = true;
   double lastSeconds_ = 0;
   std::deque<std::pair<double, double>> ranges_;  // (seconds, range) of the recent poses
 };

@@ -138,11 +138,12 @@ std::optional<RingPose> estimateRingPose(const cv::Mat& frame, const DetectedEll
   return ringPoseFromPoints(points, camera, options);
 }
 
-void preferContinuous(const CirclePose& previous, const RingPoseOptions& options, RingPose* pose) {
+void preferContinuous(const CirclePose& previous, bool previousAmbiguous,
+                      const RingPoseOptions& options, RingPose* pose) {
   const double d0 = angleDegrees(pose->solutions[0].pose.normal, previous.normal);
   const double d1 = angleDegrees(pose->solutions[1].pose.normal, previous.normal);
   if (d1 < d0) std::swap(pose->solutions[0], pose->solutions[1]);
-  pose->ambiguous = std::abs(d1 - d0) < options.continuityMarginDeg;
+  pose->ambiguous = previousAmbiguous || std::abs(d1 - d0) < options.continuityMarginDeg;
 }
 
 }  // namespace dockring

@@ -64,8 +64,10 @@ std::optional<RingPose> ringPoseFromPoints(const std::vector<Eigen::Vector2d>& p
                                            const CameraModel& camera,
                                            const RingPoseOptions& options);
 
-// Puts first the solution whose normal is nearer `previous`'s (the track's last pose) and
-// clears `ambiguous` when it is nearer by at least options.continuityMarginDeg.
-void preferContinuous(const CirclePose& previous, const RingPoseOptions& options, RingPose* pose);
+// Puts first the solution whose normal is nearer `previous`'s (the track's last pose). The
+// choice is only as good as the track's: `ambiguous` stays set when `previousAmbiguous` is, or
+// when the two are within options.continuityMarginDeg of each other's distance to it.
+void preferContinuous(const CirclePose& previous, bool previousAmbiguous,
+                      const RingPoseOptions& options, RingPose* pose);
 
 }  // namespace dockring

@@ -1,6 +1,7 @@
 add_executable(app_tests
   ../catch_main.cpp
   annotate_command_test.cpp
+  camera_file_test.cpp
   config_file_test.cpp
   detect_command_test.cpp
   eval_command_test.cpp

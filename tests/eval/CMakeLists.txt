@@ -4,6 +4,7 @@ add_executable(eval_tests
   dataset_test.cpp
   detections_file_test.cpp
   matching_test.cpp
+  pose_metrics_test.cpp
   sequence_metrics_test.cpp
 )
 target_link_libraries(eval_tests PRIVATE dockring_eval Catch2::Catch2)

@@ -2,6 +2,7 @@ add_executable(pose_tests
   ../catch_main.cpp
   camera_model_test.cpp
   circle_pose_test.cpp
+  pose_track_test.cpp
   ring_pose_test.cpp
 )
 target_link_libraries(pose_tests PRIVATE dockring_pose Catch2::Catch2)

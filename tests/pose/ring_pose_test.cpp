@@ -128,8 +128,12 @@ TEST_CASE("continuity puts the solution nearest the track's first") {
                                  ? pose->solutions[1].pose
                                  : pose->solutions[0].pose;
     const CirclePose previous = order == 0 ? truth : other;
-    preferContinuous(previous, options, &*pose);
+    preferContinuous(previous, /*previousAmbiguous=*/false, options, &*pose);
     CHECK_FALSE(pose->ambiguous);
+    CHECK(angleDegrees(pose->solutions[0].pose.normal, previous.normal) < 1);
+    // A track whose own choice was arbitrary resolves nothing.
+    preferContinuous(previous, /*previousAmbiguous=*/true, options, &*pose);
+    CHECK(pose->ambiguous);
     CHECK(angleDegrees(pose->solutions[0].pose.normal, previous.normal) < 1);
   }
 }
