@@ -105,7 +105,8 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
     const auto pose = file.poseByImage.find(name);
     if (r.pose && r.ellipse && f.detection && pose != file.poseByImage.end() &&
         ellipseIoU(*f.detection, *r.ellipse) >= 0.8) {
-      poses.push_back({*r.pose, pose->second.first, pose->second.second, r.ellipse->a});
+      const DetectionsFile::Pose& d = pose->second;
+      poses.push_back({*r.pose, d.preferred, d.alternative, d.ambiguous, r.ellipse->a});
     }
   }
   const SequenceMetrics m = summarizeSequence(frames);

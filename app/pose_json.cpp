@@ -33,6 +33,7 @@ nlohmann::ordered_json poseToJson(const RingPose& pose, std::optional<double> cl
       {"normal", vec(best.pose.normal, fine)},
       {"tilt_deg", degrees(tiltDegrees(best.pose))},
       {"ambiguous", pose.ambiguous},
+      {"resolved_by", poseChoiceName(pose.choice)},
       {"alternative",
        {{"position", vec(other.pose.position, metres)},
         {"normal", vec(other.pose.normal, fine)},

@@ -33,8 +33,9 @@ bool parseDetectionsJsonl(std::istream& in, const std::string& name, DetectionsF
             PoseValue preferred, alternative;
             if (parsePoseValue(pose, &preferred) && pose.contains("alternative") &&
                 parsePoseValue(pose.at("alternative"), &alternative)) {
-              file->poseByImage[std::filesystem::path(image).filename().string()] = {preferred,
-                                                                                     alternative};
+              const bool ambiguous = !pose.contains("ambiguous") || pose.at("ambiguous") != false;
+              file->poseByImage[std::filesystem::path(image).filename().string()] = {
+                  preferred, alternative, ambiguous};
             }
           }
           list.push_back(el);

@@ -15,8 +15,12 @@ namespace dockring {
 struct DetectionsFile {
   std::map<std::string, std::vector<Ellipse>> byImage;
   std::vector<double> totalMs;  // ms.total of each line that has one
-  // The first ellipse's pose (preferred, alternative) where the line has one.
-  std::map<std::string, std::pair<PoseValue, PoseValue>> poseByImage;
+  // The first ellipse's pose where the line has one.
+  struct Pose {
+    PoseValue preferred, alternative;
+    bool ambiguous = true;
+  };
+  std::map<std::string, Pose> poseByImage;
 };
 
 // Parses detection lines from `in`; `name` is the file named in errors ("NAME:LINE: reason").

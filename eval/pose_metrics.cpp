@@ -48,6 +48,10 @@ PoseBin binOf(const std::vector<PoseSample>& samples, double lo, double hi,
     if (tilt >= report.minTiltChoice) {
       ++bin.choiceFrames;
       bin.preferredRight += ePreferred <= eAlternative;
+      if (!s.ambiguous) {
+        ++bin.resolvedFrames;
+        bin.resolvedRight += ePreferred <= eAlternative;
+      }
     }
   }
   bin.rangeErrMedian = percentile(rangeErr, 50);
@@ -89,11 +93,12 @@ std::string formatPoseReport(const PoseReport& r) {
     << " px across; normal error where tilt >= " << r.minTiltNormal
     << " deg, the right solution's; preferred right where tilt >= " << r.minTiltChoice << " deg)\n"
     << "| range | frames | range err % median | p95 | normal err deg median | p95 | preferred "
-       "right |\n|---|---|---|---|---|---|---|\n";
+       "right | of them resolved: right |\n|---|---|---|---|---|---|---|---|\n";
   for (const PoseBin& b : r.bins) {
     s << "| " << binName(b) << " | " << b.frames << " | " << b.rangeErrMedian << " | "
       << b.rangeErrP95 << " | " << b.normalErrMedian << " | " << b.normalErrP95 << " | "
-      << b.preferredRight << " / " << b.choiceFrames << " |\n";
+      << b.preferredRight << " / " << b.choiceFrames << " | " << b.resolvedRight << " / "
+      << b.resolvedFrames << " |\n";
   }
   return s.str();
 }
@@ -109,7 +114,9 @@ nlohmann::ordered_json poseReportToJson(const PoseReport& r) {
                     {"normal_err_deg_median", b.normalErrMedian},
                     {"normal_err_deg_p95", b.normalErrP95},
                     {"choice_frames", b.choiceFrames},
-                    {"preferred_right", b.preferredRight}});
+                    {"preferred_right", b.preferredRight},
+                    {"resolved_frames", b.resolvedFrames},
+                    {"resolved_right", b.resolvedRight}});
   }
   return bins;
 }

@@ -22,6 +22,7 @@ struct PoseValue {
 struct PoseSample {
   PoseValue truth;
   PoseValue preferred, alternative;
+  bool ambiguous = true;      // the detection said nothing chose between the two
   double imageSemiMajor = 0;  // pixels, of the true ellipse
 };
 
@@ -34,6 +35,7 @@ struct PoseBin {
   double normalErrMedian = 0, normalErrP95 = 0;  // degrees, the right solution's
   int choiceFrames = 0;                          // of them with tilt >= minTiltChoice
   int preferredRight = 0;                        // ... whose preferred solution was the true one
+  int resolvedFrames = 0, resolvedRight = 0;     // ... of those marked not ambiguous
 };
 
 struct PoseReport {

@@ -3,6 +3,7 @@
 add_library(dockring_pose
   camera_model.cpp
   circle_pose.cpp
+  concentric_choice.cpp
   pose_track.cpp
   ring_pose.cpp
 )

@@ -1,5 +1,8 @@
 #include "pose/pose_track.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace dockring {
 
 namespace {
@@ -7,8 +10,9 @@ namespace {
 constexpr size_t kSpeedWindow = 10;
 }  // namespace
 
-PoseTrack::PoseTrack(const CameraModel& camera, const RingPoseOptions& options)
-    : calibration_(camera), camera_(camera), options_(options) {}
+PoseTrack::PoseTrack(const CameraModel& camera, const RingPoseOptions& options,
+                     const ConcentricChoiceOptions& partner)
+    : calibration_(camera), camera_(camera), options_(options), partner_(partner) {}
 
 bool PoseTrack::matchFrame(cv::Size size, std::string* reason, bool* scaled) {
   *scaled = false;
@@ -27,7 +31,30 @@ std::optional<RingPose> PoseTrack::update(const cv::Mat& frame, const DetectedEl
   std::optional<RingPose> pose = estimateRingPose(frame, ring, camera_, options_);
   if (!pose) return pose;
   const bool recent = last_ && seconds - lastSeconds_ <= kMaxGapSeconds && seconds >= lastSeconds_;
-  if (recent) preferContinuous(*last_, lastAmbiguous_, options_, &*pose);
+  // Evidence for the branch the track follows: kept while continuity tells the two apart,
+  // dropped when it cannot (the ring seen square on, a gap in the track).
+  if (recent) {
+    preferContinuous(*last_, /*previousAmbiguous=*/false, options_, &*pose);
+    if (pose->ambiguous) evidence_ = 0;
+  } else {
+    evidence_ = 0;
+  }
+  const ConcentricChoice byPartner =
+      choosePoseByPartner(frame, ring.polarity, camera_, options_.ringRadius, *pose, partner_);
+  const double s0 = byPartner.strength[0], s1 = byPartner.strength[1];
+  const bool heard = partner_.enabled && std::max(s0, s1) >= partner_.minStep &&
+                     byPartner.separationPx >= partner_.minSeparationPx;
+  if (heard) {
+    evidence_ += std::clamp(std::log((s0 + 1) / (s1 + 1)), -kMaxFrameEvidence, kMaxFrameEvidence);
+  }
+  if (evidence_ < 0) {
+    std::swap(pose->solutions[0], pose->solutions[1]);
+    evidence_ = -evidence_;
+  }
+  pose->ambiguous = evidence_ < std::log(partner_.minRatio);
+  pose->choice = pose->ambiguous ? PoseChoice::None
+                 : heard         ? PoseChoice::Partner
+                                 : PoseChoice::Continuity;
   if (!recent) ranges_.clear();
   last_ = pose->solutions[0].pose;
   lastAmbiguous_ = pose->ambiguous;
@@ -57,6 +84,7 @@ std::optional<double> PoseTrack::closingSpeed() const {
 
 void PoseTrack::reset() {
   last_.reset();
+  evidence_ = 0;
   ranges_.clear();
 }
 

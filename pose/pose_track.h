@@ -9,21 +9,26 @@
 
 #include <opencv2/core.hpp>
 
+#include "pose/concentric_choice.h"
 #include "pose/ring_pose.h"
 
 namespace dockring {
 
 class PoseTrack {
  public:
-  // `camera` must pass Check() and `options` too.
-  PoseTrack(const CameraModel& camera, const RingPoseOptions& options);
+  // `camera` must pass Check() and the options too.
+  PoseTrack(const CameraModel& camera, const RingPoseOptions& options,
+            const ConcentricChoiceOptions& partner = {});
 
   // Matches the camera to frames of `size` (see cameraForFrame); false with the reason when it
   // cannot. `scaled` becomes true on the call that first scaled the intrinsics.
   bool matchFrame(cv::Size size, std::string* reason, bool* scaled);
 
   // The pose of `ring` in `frame` (after matchFrame), `seconds` the frame's time. With a past
-  // pose within maxGapSeconds the solution nearer it comes first.
+  // pose within kMaxGapSeconds, the solution nearer it continues the track's branch; the ring's
+  // concentric partner (concentric_choice.h) adds its evidence for one branch or the other each
+  // frame, and the preferred solution is the one the sum favours, unambiguous once the sum
+  // reaches log(partner.minRatio).
   std::optional<RingPose> update(const cv::Mat& frame, const DetectedEllipse& ring, double seconds);
 
   // Range rate over the recent poses, metres a second, positive approaching; none with fewer
@@ -41,8 +46,13 @@ class PoseTrack {
   cv::Size matched_;
   bool scaledOnce_ = false;
   RingPoseOptions options_;
+  ConcentricChoiceOptions partner_;
   std::optional<CirclePose> last_;
   bool lastAmbiguous_ = true;
+  // Log-likelihood-like sum, over the track, of how much better the preferred solution
+  // explains the ring's concentric partner than the other (each frame's say bounded).
+  double evidence_ = 0;
+  static constexpr double kMaxFrameEvidence = 1.1;  // log 3
   double lastSeconds_ = 0;
   std::deque<std::pair<double, double>> ranges_;  // (seconds, range) of the recent poses
 };

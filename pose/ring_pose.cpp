@@ -99,6 +99,18 @@ std::vector<Eigen::Vector2d> ellipseSamples(const Ellipse& e, int n) {
 
 }  // namespace
 
+const char* poseChoiceName(PoseChoice choice) {
+  switch (choice) {
+    case PoseChoice::Partner:
+      return "partner";
+    case PoseChoice::Continuity:
+      return "continuity";
+    case PoseChoice::None:
+      break;
+  }
+  return "none";
+}
+
 std::optional<RingPose> ringPoseFromPoints(const std::vector<Eigen::Vector2d>& points,
                                            const CameraModel& camera,
                                            const RingPoseOptions& options) {
@@ -144,6 +156,7 @@ void preferContinuous(const CirclePose& previous, bool previousAmbiguous,
   const double d1 = angleDegrees(pose->solutions[1].pose.normal, previous.normal);
   if (d1 < d0) std::swap(pose->solutions[0], pose->solutions[1]);
   pose->ambiguous = previousAmbiguous || std::abs(d1 - d0) < options.continuityMarginDeg;
+  pose->choice = pose->ambiguous ? PoseChoice::None : PoseChoice::Continuity;
 }
 
 }  // namespace dockring

@@ -47,11 +47,22 @@ struct PoseSolution {
   Eigen::Vector2d centrePixel = Eigen::Vector2d::Zero();
 };
 
+// What put the preferred solution first.
+enum class PoseChoice {
+  None,        // nothing: the order is arbitrary (ambiguous)
+  Partner,     // the ring's concentric second boundary, in this frame
+  Continuity,  // nearest the track's last pose, itself chosen
+};
+
+// "none", "partner" or "continuity", as the JSON names it.
+const char* poseChoiceName(PoseChoice choice);
+
 struct RingPose {
   Ellipse undistorted;                    // the ring's ellipse in the undistorted image
   std::array<PoseSolution, 2> solutions;  // the preferred first
   bool ambiguous = true;                  // nothing chose between the two
-  int points = 0;                         // boundary points behind the fit
+  PoseChoice choice = PoseChoice::None;
+  int points = 0;  // boundary points behind the fit
 };
 
 // The pose of `ring` found in `frame` (8-bit gray or BGR) by a camera with model `camera`

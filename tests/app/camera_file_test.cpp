@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "app/detect_command.h"
@@ -17,7 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kDir = fs::temp_directory_path() / "dockring_camera_file_test";
+// One folder per process: ctest runs the cases side by side.
+const fs::path kDir =
+    fs::temp_directory_path() / ("dockring_camera_file_test_" + std::to_string(getpid()));
 
 std::string write(const std::string& name, const std::string& text) {
   fs::create_directories(kDir);

@@ -13,6 +13,7 @@ TEST_CASE("pose errors are binned by range and the preferred solution is counted
     s.preferred.position = s.truth.position * 1.01;             // 1 % long
     s.preferred.normal = i % 2 ? s.truth.normal : Eigen::Vector3d(-0.5, 0, -1).normalized();
     s.alternative.normal = i % 2 ? Eigen::Vector3d(-0.5, 0, -1).normalized() : s.truth.normal;
+    s.ambiguous = i >= 5;
     s.imageSemiMajor = i == 9 ? 10 : 50;  // the last ring is too small to count
     samples.push_back(s);
   }
@@ -27,6 +28,8 @@ TEST_CASE("pose errors are binned by range and the preferred solution is counted
   CHECK(all.normalErrMedian == Approx(0.0).margin(1e-9));  // the right solution's error
   CHECK(all.choiceFrames == 9);
   CHECK(all.preferredRight == 4);  // frames 1, 3, 5, 7
+  CHECK(all.resolvedFrames == 5);  // frames 0-4
+  CHECK(all.resolvedRight == 2);   // frames 1, 3
   const auto j = poseReportToJson(r);
   CHECK(j.back()["range"] == "all");
 }

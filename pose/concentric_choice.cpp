@@ -1,0 +1,134 @@
+#include "pose/concentric_choice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
+
+namespace dockring {
+
+std::string ConcentricChoiceOptions::Check() const {
+  if (!(outerMin > 1 && outerMax > outerMin && innerMin > 0 && innerMax < 1 &&
+        innerMax > innerMin)) {
+    return "pose partner radii: outer must lie above 1, inner in (0, 1)";
+  }
+  if (!(stepPx > 0) || samples < 16 || !(acrossPx > 0)) {
+    return "pose partner step, samples (>= 16) and across must be positive";
+  }
+  if (!(minStep >= 0) || !(minRatio >= 1) || !(minSeparationPx >= 0)) {
+    return "pose partner min step and separation >= 0, ratio >= 1";
+  }
+  return "";
+}
+
+namespace {
+
+double bilinear(const cv::Mat& gray, const Eigen::Vector2d& p) {
+  const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+  if (x < 0 || y < 0 || x + 1 >= gray.cols || y + 1 >= gray.rows) return NAN;
+  const double fx = p.x() - x, fy = p.y() - y;
+  const uint8_t* r0 = gray.ptr<uint8_t>(y);
+  const uint8_t* r1 = gray.ptr<uint8_t>(y + 1);
+  return (1 - fy) * ((1 - fx) * r0[x] + fx * r0[x + 1]) + fy * ((1 - fx) * r1[x] + fx * r1[x + 1]);
+}
+
+// Grey-level step from inside to outside across the circle of `radius` about `pose`, times
+// `sign` (+1: brighter inside), averaged per quarter of the circle, the weakest quarter's; NAN
+// when under half the samples are in the frame.
+double edgeStrength(const cv::Mat& gray, const CameraModel& camera, const CirclePose& pose,
+                    double radius, double sign, const ConcentricChoiceOptions& o,
+                    std::vector<Eigen::Vector2d>* scratch) {
+  const Eigen::Vector3d n = pose.normal;
+  const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+  const Eigen::Matrix3d& k = camera.K;
+  std::vector<Eigen::Vector2d>& pts = *scratch;
+  pts.clear();
+  for (int i = 0; i < o.samples; ++i) {
+    const double t = 2 * M_PI * i / o.samples;
+    const Eigen::Vector3d d = std::cos(t) * u + std::sin(t) * v;
+    const Eigen::Vector3d x = pose.position + radius * d;
+    if (x.z() <= 0) return NAN;
+    const Eigen::Vector2d q = (k * x).hnormalized();
+    // The image of the radial direction, for the step across the edge.
+    const Eigen::Vector2d q2 = (k * (x + 1e-3 * radius * d)).hnormalized();
+    const Eigen::Vector2d out = (q2 - q).normalized();
+    pts.push_back(q - o.acrossPx * out);
+    pts.push_back(q + o.acrossPx * out);
+  }
+  if (camera.distorted()) pts = distortPixels(camera, pts);
+  // Per quarter of the circle: a prediction a few pixels off still lies on the edge along one
+  // side (its radius adjusted), never along all four.
+  double sum[4] = {0, 0, 0, 0};
+  int count[4] = {0, 0, 0, 0}, inFrame = 0;
+  for (size_t i = 0; i + 1 < pts.size(); i += 2) {
+    const double inside = bilinear(gray, pts[i]), outside = bilinear(gray, pts[i + 1]);
+    if (std::isnan(inside) || std::isnan(outside)) continue;
+    const size_t quarter = (i / 2) * 4 / o.samples;
+    sum[quarter] += sign * (inside - outside);
+    ++count[quarter];
+    ++inFrame;
+  }
+  if (inFrame < o.samples / 2) return NAN;
+  double weakest = INFINITY;
+  for (int q = 0; q < 4; ++q) {
+    if (count[q] >= o.samples / 16) weakest = std::min(weakest, sum[q] / count[q]);
+  }
+  return weakest;
+}
+
+// The strongest concentric edge of `sign` (+1: brighter inside) one solution predicts, and the
+// radius share where it lies.
+double bestPartner(const cv::Mat& gray, const CameraModel& camera, const CirclePose& pose,
+                   double ringRadius, double ringPx, double sign, const ConcentricChoiceOptions& o,
+                   double* share) {
+  std::vector<Eigen::Vector2d> scratch;
+  double best = 0;
+  *share = 0;
+  const double step = o.stepPx / std::max(1.0, ringPx);
+  for (const auto& [lo, hi] :
+       {std::pair(o.outerMin, o.outerMax), std::pair(o.innerMin, o.innerMax)}) {
+    for (double s = lo; s <= hi; s += step) {
+      const double strength = edgeStrength(gray, camera, pose, s * ringRadius, sign, o, &scratch);
+      if (strength > best) {
+        best = strength;
+        *share = s;
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+ConcentricChoice choosePoseByPartner(const cv::Mat& frame, Polarity ring, const CameraModel& camera,
+                                     double ringRadius, const RingPose& pose,
+                                     const ConcentricChoiceOptions& options) {
+  ConcentricChoice choice;
+  if (!options.enabled) return choice;
+  cv::Mat gray = frame;
+  if (frame.channels() == 3) cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
+  if (gray.type() != CV_8UC1) return choice;
+  // The partner has the other polarity: around a dark hatch, a face brighter than what is
+  // outside it; inside a dark band, a bright disk.
+  const double sign = ring == Polarity::DarkInside ? 1.0 : -1.0;
+  const double ringPx = canonicalEllipse(pose.undistorted).a;
+  for (int i = 0; i < 2; ++i) {
+    choice.strength[i] = bestPartner(gray, camera, pose.solutions[i].pose, ringRadius, ringPx, sign,
+                                     options, &choice.radiusShare[i]);
+  }
+  const int best = choice.strength[1] > choice.strength[0] ? 1 : 0;
+  const double radius = choice.radiusShare[best] * ringRadius;
+  const auto p0 = imageOfPose(pose.solutions[0].pose, radius, camera.K);
+  const auto p1 = imageOfPose(pose.solutions[1].pose, radius, camera.K);
+  if (radius > 0 && p0 && p1) choice.separationPx = std::hypot(p0->x - p1->x, p0->y - p1->y);
+  if (choice.separationPx < options.minSeparationPx) return choice;
+  if (choice.strength[best] >= options.minStep &&
+      choice.strength[best] >= options.minRatio * choice.strength[1 - best]) {
+    choice.solution = best;
+  }
+  return choice;
+}
+
+}  // namespace dockring
