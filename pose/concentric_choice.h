@@ -20,9 +20,9 @@ struct ConcentricChoiceOptions {
   double outerMin = 1.12, outerMax = 1.6;
   double innerMin = 0.6, innerMax = 0.9;
   // Radius steps: each moves the predicted circle by about this many pixels.
-  double stepPx = 0.5;
+  double stepPx = 1.0;
   // Samples along each predicted circle.
-  int samples = 96;
+  int samples = 64;
   // The step across the edge, either side of the predicted circle, pixels.
   double acrossPx = 1.0;
   // The winner's edge strength (mean grey-level step of the partner's polarity) must be at least

@@ -39,13 +39,22 @@ std::optional<RingPose> PoseTrack::update(const cv::Mat& frame, const DetectedEl
   } else {
     evidence_ = 0;
   }
-  const ConcentricChoice byPartner =
-      choosePoseByPartner(frame, ring.polarity, camera_, options_.ringRadius, *pose, partner_);
-  const double s0 = byPartner.strength[0], s1 = byPartner.strength[1];
-  const bool heard = partner_.enabled && std::max(s0, s1) >= partner_.minStep &&
-                     byPartner.separationPx >= partner_.minSeparationPx;
-  if (heard) {
-    evidence_ += std::clamp(std::log((s0 + 1) / (s1 + 1)), -kMaxFrameEvidence, kMaxFrameEvidence);
+  // A settled track asks the partner only every kSettledEvery frames: the scan costs more than
+  // the rest of the pose.
+  const bool settled = evidence_ >= kSettledEvidence && ++sinceScan_ < kSettledEvery;
+  bool heard = false;
+  if (!settled) {
+    sinceScan_ = 0;
+    const ConcentricChoice byPartner =
+        choosePoseByPartner(frame, ring.polarity, camera_, options_.ringRadius, *pose, partner_);
+    const double s0 = byPartner.strength[0], s1 = byPartner.strength[1];
+    heard = partner_.enabled && std::max(s0, s1) >= partner_.minStep &&
+            byPartner.separationPx >= partner_.minSeparationPx;
+    if (heard) {
+      const double say = std::log((s0 + 1) / (s1 + 1));
+      evidence_ = std::min(kMaxEvidence,
+                           evidence_ + std::clamp(say, -kMaxFrameEvidence, kMaxFrameEvidence));
+    }
   }
   if (evidence_ < 0) {
     std::swap(pose->solutions[0], pose->solutions[1]);

@@ -53,6 +53,12 @@ class PoseTrack {
   // explains the ring's concentric partner than the other (each frame's say bounded).
   double evidence_ = 0;
   static constexpr double kMaxFrameEvidence = 1.1;  // log 3
+  // Beyond this the sum stops growing, so that a few frames saying otherwise can still turn it.
+  static constexpr double kMaxEvidence = 4.0;
+  // A track this sure asks the partner only every kSettledEvery frames.
+  static constexpr double kSettledEvidence = 3.0;
+  static constexpr int kSettledEvery = 10;
+  int sinceScan_ = 0;
   double lastSeconds_ = 0;
   std::deque<std::pair<double, double>> ranges_;  // (seconds, range) of the recent poses
 };

@@ -137,8 +137,8 @@ std::optional<RingPose> estimateRingPose(const cv::Mat& frame, const DetectedEll
   ProfileScratch scratch;
   DetectedEllipse refit;
   ProfileSearchOptions profile;
-  profile.minSupport = 0;  // every point found counts: the detector already accepted the ring
-  profile.sampleSpacing = 1.0;
+  profile.minSupport = 0;       // every point found counts: the detector already accepted the ring
+  profile.sampleSpacing = 3.0;  // 3 px: 200 points on a ring 200 px across
   std::vector<Eigen::Vector2d> points;
   if (searchAlongNormals(frame, ring.ellipse, ring.polarity, options.searchRange, profile, {}, {},
                          &scratch, &refit)) {
