@@ -173,6 +173,10 @@ int main(int argc, char** argv) {
   synth->add_option("--negatives", synthArgs.approach.negatives, "Frames without the ring")
       ->check(CLI::NonNegativeNumber);
   synth->add_option("--mp4", synthArgs.mp4, "Also write the sequence as an H.264 MP4");
+  synth
+      ->add_option("--distortion", synthArgs.approach.distortion,
+                   "Render through this lens: k1,k2[,p1,p2[,k3]] (OpenCV's model)")
+      ->delimiter(',');
   synth->add_option("--camera-out", synthArgs.cameraOut,
                     "Write the simulated camera as an OpenCV calibration file (YAML or XML)");
   synth
@@ -261,6 +265,13 @@ int main(int argc, char** argv) {
       return 2;
     }
     if (synthArgs.hardRings > 0) return dockring::runHardSynth(synthArgs, std::cout, std::cerr);
+    std::vector<double>& lens = synthArgs.approach.distortion;
+    if (!lens.empty() && lens.size() != 2 && lens.size() != 4 && lens.size() != 5) {
+      std::cerr << "dockring synth: --distortion: " << lens.size()
+                << " values (k1,k2 or k1,k2,p1,p2 or k1,k2,p1,p2,k3 expected)\n";
+      return 2;
+    }
+    if (lens.size() == 2) lens.resize(4, 0.0);
     if (synthArgs.approach.negatives > synthArgs.approach.frames) {
       std::cerr << "dockring synth: --negatives exceeds --frames\n";
       return 2;

@@ -100,6 +100,7 @@ int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
   if (!args.cameraOut.empty()) {
     CameraModel camera;
     camera.K = cameraMatrix(planApproach(o).front(), o.width, o.height);
+    camera.distortion = o.distortion;
     camera.width = o.width;
     camera.height = o.height;
     std::string error;

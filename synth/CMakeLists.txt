@@ -8,4 +8,5 @@ add_library(dockring_synth
   synth_sequence.cpp
 )
 target_include_directories(dockring_synth PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dockring_synth PUBLIC dockring_detector opencv_imgproc opencv_imgcodecs)
+target_link_libraries(dockring_synth PUBLIC dockring_detector dockring_pose opencv_imgproc
+  opencv_imgcodecs)

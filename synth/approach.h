@@ -22,6 +22,10 @@ struct ApproachOptions {
   double farDiameterPx = 15;  // inner ring diameter at the start of the approach
   double nearFill = 0.85;     // inner ring diameter at the end, as a share of the image height
   double maxTiltDeg = 60;     // largest angle between the ring's axis and the line of sight
+  // Lens distortion the frames are rendered through, OpenCV's order (k1, k2[, p1, p2[, k3]]);
+  // empty: an ideal pinhole. The pose truth stays exact; the truth ellipse becomes the ellipse
+  // fitted to the distorted boundary.
+  std::vector<double> distortion;
 };
 
 // One frame's camera and target.

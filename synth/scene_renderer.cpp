@@ -1,5 +1,7 @@
 #include "synth/scene_renderer.h"
 
+#include "pose/camera_model.h"
+
 #include <cmath>
 #include <random>
 
@@ -112,8 +114,32 @@ SceneStyle styleForSeed(uint32_t seed) {
   return s;
 }
 
+cv::Mat lensSampleMap(const Eigen::Matrix3d& k, const std::vector<double>& distortion, int width,
+                      int height) {
+  constexpr double kOffsets[2] = {-0.25, 0.25};
+  CameraModel camera;
+  camera.K = k;
+  camera.distortion = distortion;
+  std::vector<Eigen::Vector2d> samples;
+  samples.reserve(4 * size_t(width) * height);
+  for (int y = 0; y < 2 * height; ++y) {
+    for (int x = 0; x < 2 * width; ++x) {
+      samples.emplace_back(x / 2 + kOffsets[x % 2], y / 2 + kOffsets[y % 2]);
+    }
+  }
+  const std::vector<Eigen::Vector2d> ideal = undistortPixels(camera, samples);
+  cv::Mat map(2 * height, 2 * width, CV_64FC2);
+  for (int y = 0; y < 2 * height; ++y) {
+    for (int x = 0; x < 2 * width; ++x) {
+      const Eigen::Vector2d& p = ideal[size_t(y) * 2 * width + x];
+      map.at<cv::Vec2d>(y, x) = cv::Vec2d(p.x(), p.y());
+    }
+  }
+  return map;
+}
+
 cv::Mat renderScene(const ApproachPose& pose, double r, const SceneStyle& style, int width,
-                    int height) {
+                    int height, const cv::Mat* idealOfSample) {
   const Eigen::Matrix3d toPlane = planeToImage(pose, width, height).inverse();
   cv::Mat out(height, width, CV_8UC3);
   constexpr double kOffsets[2] = {-0.25, 0.25};
@@ -125,7 +151,12 @@ cv::Mat renderScene(const ApproachPose& pose, double r, const SceneStyle& style,
         Bgr sum(0, 0, 0);
         for (double oy : kOffsets) {
           for (double ox : kOffsets) {
-            const Eigen::Vector3d w = toPlane * Eigen::Vector3d(x + ox, y + oy, 1.0);
+            Eigen::Vector3d pixel(x + ox, y + oy, 1.0);
+            if (idealOfSample) {
+              const cv::Vec2d p = idealOfSample->at<cv::Vec2d>(2 * y + (oy > 0), 2 * x + (ox > 0));
+              pixel = Eigen::Vector3d(p[0], p[1], 1.0);
+            }
+            const Eigen::Vector3d w = toPlane * pixel;
             bool onBody = false;
             Bgr c;
             if (w.z() > 0) c = shadePlane(w.x() / w.z(), w.y() / w.z(), pose, r, style, &onBody);

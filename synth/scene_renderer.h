@@ -4,6 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include <opencv2/core.hpp>
 
@@ -21,8 +24,14 @@ struct SceneStyle {
 // A style for a whole sequence, from its seed.
 SceneStyle styleForSeed(uint32_t seed);
 
-// Renders `pose` (ring of inner radius `ringRadius` metres) as an 8-bit BGR image.
+// Renders `pose` (ring of inner radius `ringRadius` metres) as an 8-bit BGR image. With
+// `idealOfSample` (CV_64FC2, 2 height x 2 width: the ideal pinhole pixel of each 2x2 sub-sample,
+// row 2y + j, column 2x + i), the frame is seen through the lens that map describes.
 cv::Mat renderScene(const ApproachPose& pose, double ringRadius, const SceneStyle& style, int width,
-                    int height);
+                    int height, const cv::Mat* idealOfSample = nullptr);
+
+// The map renderScene needs for a lens of OpenCV `distortion` coefficients and intrinsics k.
+cv::Mat lensSampleMap(const Eigen::Matrix3d& k, const std::vector<double>& distortion, int width,
+                      int height);
 
 }  // namespace dockring

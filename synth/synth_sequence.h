@@ -35,6 +35,7 @@ class SynthSequence {
   ApproachOptions options_;
   std::vector<ApproachPose> poses_;
   SceneStyle style_;
+  cv::Mat lensMap_;  // renderScene's sample map when options.distortion is set
 };
 
 }  // namespace dockring
