@@ -68,6 +68,16 @@ std::vector<std::string> RenderSession::hudLines(const FrameResult& r) const {
                   trackSearchName(r.search));
     lines.push_back(line);
   }
+  if (!r.poses.empty() && r.poses[0]) {
+    const RingPose& p = *r.poses[0];
+    const CirclePose& best = p.solutions[0].pose;
+    char closing[32] = "-";
+    if (r.closingSpeed) std::snprintf(closing, sizeof closing, "%.2f m/s", *r.closingSpeed);
+    std::snprintf(line, sizeof line, "range %.3f m  tilt %.1f deg  closing %s  %s",
+                  best.position.norm(), tiltDegrees(best), closing,
+                  p.ambiguous ? "ambiguous" : poseChoiceName(p.choice));
+    lines.push_back(line);
+  }
   const StageTimes& ms = r.detection.ms;
   std::snprintf(line, sizeof line,
                 "ms: edges %.2f arcs %.2f group %.2f fit %.2f valid %.2f refine %.2f = %.2f",
@@ -90,6 +100,12 @@ void RenderSession::annotate(const FrameResult& r, const OverlayLayers& layers) 
     r.frame.image.copyTo(annotated_);
   }
   drawOverlay(r.detection, r.arcs, layers, hudLines(r), &annotated_);
+  if (layers.ellipse && !r.poses.empty() && r.poses[0]) {
+    const PoseSolution& s = r.poses[0]->solutions[0];
+    drawPoseMarks(
+        {{s.centrePixel.x(), s.centrePixel.y()}, {s.normalTipPixel.x(), s.normalTipPixel.y()}},
+        &annotated_);
+  }
 }
 
 bool RenderSession::present(const FrameResult& r) {

@@ -126,7 +126,11 @@ std::optional<RingPose> ringPoseFromPoints(const std::vector<Eigen::Vector2d>& p
     PoseSolution& s = pose.solutions[i];
     s.pose = (*solutions)[i];
     s.sigma = propagate(pose.undistorted, cov, camera.K, options.ringRadius, s.pose);
-    s.centrePixel = distortPixels(camera, {projectPinhole(camera.K, s.pose.position)})[0];
+    const Eigen::Vector3d tip = s.pose.position + options.ringRadius * s.pose.normal;
+    const auto drawn = distortPixels(
+        camera, {projectPinhole(camera.K, s.pose.position), projectPinhole(camera.K, tip)});
+    s.centrePixel = drawn[0];
+    s.normalTipPixel = drawn[1];
   }
   return pose;
 }

@@ -45,6 +45,8 @@ struct PoseSolution {
   PoseSigma sigma;
   // Where the ring's centre shows in the frame (distorted pixels): not the ellipse's centre.
   Eigen::Vector2d centrePixel = Eigen::Vector2d::Zero();
+  // Where the tip of the normal, one ring radius long from the centre, shows (for drawing).
+  Eigen::Vector2d normalTipPixel = Eigen::Vector2d::Zero();
 };
 
 // What put the preferred solution first.

@@ -78,3 +78,19 @@ void drawOverlay(const Detection& detection, const ArcSet& arcs, const OverlayLa
 }
 
 }  // namespace dockring
+
+namespace dockring {
+
+void drawPoseMarks(const OverlayPose& pose, cv::Mat* frame) {
+  CV_Assert(frame->type() == CV_8UC3);
+  const int thickness = std::max(1, std::min(frame->cols, frame->rows) / 400);
+  // Magenta: apart from the ellipse's green centre, which perspective moves off the ring's.
+  const cv::Scalar magenta(255, 0, 255);
+  cv::drawMarker(*frame, pose.centre, magenta, cv::MARKER_TILTED_CROSS, 10 + 2 * thickness,
+                 thickness, cv::LINE_AA);
+  if (cv::norm(pose.normalTip - pose.centre) >= 2) {
+    cv::arrowedLine(*frame, pose.centre, pose.normalTip, magenta, thickness, cv::LINE_AA, 0, 0.2);
+  }
+}
+
+}  // namespace dockring

@@ -21,6 +21,16 @@ struct OverlayLayers {
 // Colours of quarters I..IV as in the paper's fig. 9: white, yellow, red, green (BGR).
 cv::Scalar quadrantColour(ArcQuadrant q);
 
+// The ring's pose as drawn: the image of its centre (not the ellipse's) and of the tip of its
+// normal, in frame pixels.
+struct OverlayPose {
+  cv::Point2d centre;
+  cv::Point2d normalTip;
+};
+
+// Marks the ring's centre with a cross and draws its normal as an arrow onto `frame`.
+void drawPoseMarks(const OverlayPose& pose, cv::Mat* frame);
+
 // Draws onto `frame` (8-bit BGR) in place. `hudLines` are printed top-left.
 void drawOverlay(const Detection& detection, const ArcSet& arcs, const OverlayLayers& layers,
                  const std::vector<std::string>& hudLines, cv::Mat* frame);
