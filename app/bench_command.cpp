@@ -17,7 +17,8 @@ namespace dockring {
 namespace {
 
 bool loadFrames(const BenchArgs& args, std::vector<cv::Mat>* frames,
-                std::vector<FrameTruth>* truths, std::ostream& err) {
+                std::vector<FrameTruth>* truths, std::vector<CameraModel>* cameras,
+                std::ostream& err) {
   for (const std::string& path : args.images) {
     std::string error;
     cv::Mat img = readImage(path, &error);
@@ -41,6 +42,11 @@ bool loadFrames(const BenchArgs& args, std::vector<cv::Mat>* frames,
       SynthFrame f = sequence.frame(i);
       frames->push_back(f.image);
       truths->push_back({true, f.truth});
+      CameraModel camera;
+      camera.K = cameraMatrix(f.pose, o.width, o.height);
+      camera.width = o.width;
+      camera.height = o.height;
+      cameras->push_back(camera);
     }
   }
   if (frames->empty()) {
@@ -71,7 +77,13 @@ int runBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   }
   std::vector<cv::Mat> frames;
   std::vector<FrameTruth> truths;
-  if (!loadFrames(args, &frames, &truths, err)) return 2;
+  std::vector<CameraModel> cameras;
+  if (args.pose && (!args.images.empty() || args.all)) {
+    err << "dockring bench: --pose times the ring's pose on --synth frames (their camera is "
+           "known); not with images or --all\n";
+    return 2;
+  }
+  if (!loadFrames(args, &frames, &truths, &cameras, err)) return 2;
   BenchOptions o;
   if (!loadCommandConfig("bench", args.config, &o.detector, err)) return 2;
   o.repetitions = args.repetitions;
@@ -81,6 +93,7 @@ int runBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   cv::setNumThreads(1);
   std::vector<FrameTimes> times = timeFrames(frames, truths, o);
   if (args.track) addTrackingTimes(frames, o, &times);
+  if (args.pose) addPoseTimes(frames, cameras, ApproachOptions().ringRadius, o, &times);
   const auto summary = summarizeBySize(times);
   cv::setNumThreads(threads);
   const std::string md = benchMarkdown(summary, o) + targetsMarkdown(checkTargets(summary, o.mode));

@@ -15,6 +15,7 @@ struct BenchArgs {
   int repetitions = 5;
   bool all = false;      // time the all-ellipses mode
   bool track = false;    // also time the tracker over the frames in order
+  bool pose = false;     // also time the ring pose with the synth camera (synth frames only)
   std::string config;    // optional JSON file of detector options
   std::string markdown;  // optional report files
   std::string json;

@@ -204,6 +204,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   bench->add_flag("--all", benchArgs.all, "Time the all-ellipses mode");
   bench->add_flag("--track", benchArgs.track, "Also time the tracker, frames in order as a video");
+  bench->add_flag("--pose", benchArgs.pose,
+                  "Also time the ring's pose with the synth camera (--synth frames only)");
   bench->add_option("--config", benchArgs.config, "JSON file of detector options");
   bench->add_option("--md", benchArgs.markdown, "Also write the markdown report here");
   bench->add_option("--json", benchArgs.json, "Also write the JSON report here");

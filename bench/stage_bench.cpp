@@ -1,5 +1,7 @@
 #include "bench/stage_bench.h"
 
+#include "pose/pose_track.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -35,8 +37,8 @@ double timeMs(F&& f) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-const char* const kRows[] = {"edges",  "arcs",  "grouping", "fit",       "validate",
-                             "refine", "total", "canny",    "edcircles", "tracked"};
+const char* const kRows[] = {"edges", "arcs",  "grouping",  "fit",     "validate", "refine",
+                             "total", "canny", "edcircles", "tracked", "pose"};
 
 }  // namespace
 
@@ -156,6 +158,32 @@ void addTrackingTimes(const std::vector<cv::Mat>& frames, const BenchOptions& o,
   for (size_t i = 0; i < frames.size(); ++i) (*times)[i].ms["tracked"] = median(samples[i]);
 }
 
+void addPoseTimes(const std::vector<cv::Mat>& frames, const std::vector<CameraModel>& cameras,
+                  double ringRadius, const BenchOptions& o, std::vector<FrameTimes>* times) {
+  RingPoseOptions pose;
+  pose.ringRadius = ringRadius;
+  std::vector<std::vector<double>> samples(frames.size());
+  for (int r = 0; r < o.repetitions; ++r) {
+    std::optional<PoseTrack> track;
+    for (size_t i = 0; i < frames.size() && i < cameras.size(); ++i) {
+      if (!track || frames[i].size() != frames[i - 1].size()) track.emplace(cameras[i], pose);
+      std::string reason;
+      bool scaled = false;
+      const std::optional<Ellipse>& ring = (*times)[i].full;
+      if (!ring || !track->matchFrame(frames[i].size(), &reason, &scaled)) {
+        samples[i].push_back(0);
+        continue;
+      }
+      DetectedEllipse d;
+      d.ellipse = *ring;
+      samples[i].push_back(timeMs([&] { track->update(frames[i], d, i / 30.0); }));
+    }
+  }
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (!samples[i].empty()) (*times)[i].ms["pose"] = median(samples[i]);
+  }
+}
+
 std::vector<SizeSummary> summarizeBySize(const std::vector<FrameTimes>& times) {
   std::map<std::pair<int, int>, std::vector<const FrameTimes*>> bySize;
   std::vector<const FrameTimes*> all;
@@ -194,7 +222,8 @@ std::string benchMarkdown(const std::vector<SizeSummary>& summary, const BenchOp
         {"total", "**total**"},
         {"canny", "cv::Canny alone (floor)"},
         {"edcircles", "EDCircles (peer)"},
-        {"tracked", "total, tracking (prediction first)"}};
+        {"tracked", "total, tracking (prediction first)"},
+        {"pose", "ring pose (--camera), frames without a ring at 0"}};
     for (const auto& [key, label] : labels) {
       if (!s.mean.count(key)) continue;
       std::snprintf(buf, sizeof buf, "| %s | %.3f | %.3f |\n", label, s.mean.at(key),
@@ -221,6 +250,17 @@ std::string benchMarkdown(const std::vector<SizeSummary>& summary, const BenchOp
                     100.0 * s.searches[2] / n, 100.0 * s.searches[1] / n,
                     100.0 * s.searches[0] / n);
       md << buf;
+    }
+    if (s.mean.count("pose")) {
+      std::snprintf(buf, sizeof buf, "pose / detector: mean +%.1f %%",
+                    100 * s.mean.at("pose") / total);
+      md << buf;
+      if (s.mean.count("tracked")) {
+        std::snprintf(buf, sizeof buf, ", pose / tracking: mean +%.1f %%",
+                      100 * s.mean.at("pose") / s.mean.at("tracked"));
+        md << buf;
+      }
+      md << "\n";
     }
     if (s.full.positives > 0) {
       std::snprintf(buf, sizeof buf,

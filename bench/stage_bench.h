@@ -14,6 +14,7 @@
 
 #include "detector/detector.h"
 #include "detector/tracking.h"
+#include "pose/camera_model.h"
 
 namespace dockring {
 
@@ -33,7 +34,7 @@ struct FrameTruth {
 struct FrameTimes {
   cv::Size size;
   std::map<std::string, double> ms;        // edges, arcs, grouping, fit, validate, refine, total,
-                                           // canny, edcircles, tracked
+                                           // canny, edcircles, tracked, pose
   std::optional<Ellipse> full;             // the ring of the full-frame detection
   std::optional<Ellipse> tracked;          // the ring the tracker gave (with tracking times)
   TrackSearch search = TrackSearch::Full;  // how the tracker found it
@@ -67,6 +68,12 @@ std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames,
 // sequence where the size changes), median over o.repetitions passes.
 void addTrackingTimes(const std::vector<cv::Mat>& frames, const BenchOptions& o,
                       std::vector<FrameTimes>* times);
+
+// Adds "pose": the ring pose's time per frame (pose/pose_track.h) on the full-frame detection's
+// ring, the frames in order as a video with the camera `cameras[i]` (frames without one or
+// without a ring cost 0), median over o.repetitions passes.
+void addPoseTimes(const std::vector<cv::Mat>& frames, const std::vector<CameraModel>& cameras,
+                  double ringRadius, const BenchOptions& o, std::vector<FrameTimes>* times);
 
 // One summary per image size; with more than kMaxSizeTables sizes, one over all frames.
 constexpr size_t kMaxSizeTables = 6;
