@@ -100,6 +100,14 @@ double bestPartner(const cv::Mat& gray, const CameraModel& camera, const CircleP
   return best;
 }
 
+// Pixels between the centres of the two solutions' images of the concentric circle of `radius`.
+double separation(const RingPose& pose, double radius, const CameraModel& camera) {
+  if (!(radius > 0)) return 0;
+  const auto p0 = imageOfPose(pose.solutions[0].pose, radius, camera.K);
+  const auto p1 = imageOfPose(pose.solutions[1].pose, radius, camera.K);
+  return p0 && p1 ? std::hypot(p0->x - p1->x, p0->y - p1->y) : 0;
+}
+
 }  // namespace
 
 ConcentricChoice choosePoseByPartner(const cv::Mat& frame, Polarity ring, const CameraModel& camera,
@@ -114,15 +122,16 @@ ConcentricChoice choosePoseByPartner(const cv::Mat& frame, Polarity ring, const 
   // outside it; inside a dark band, a bright disk.
   const double sign = ring == Polarity::DarkInside ? 1.0 : -1.0;
   const double ringPx = canonicalEllipse(pose.undistorted).a;
+  // Where even the widest partner's two predictions lie too close, the scan cannot decide.
+  if (separation(pose, options.outerMax * ringRadius, camera) < options.minSeparationPx) {
+    return choice;
+  }
   for (int i = 0; i < 2; ++i) {
     choice.strength[i] = bestPartner(gray, camera, pose.solutions[i].pose, ringRadius, ringPx, sign,
                                      options, &choice.radiusShare[i]);
   }
   const int best = choice.strength[1] > choice.strength[0] ? 1 : 0;
-  const double radius = choice.radiusShare[best] * ringRadius;
-  const auto p0 = imageOfPose(pose.solutions[0].pose, radius, camera.K);
-  const auto p1 = imageOfPose(pose.solutions[1].pose, radius, camera.K);
-  if (radius > 0 && p0 && p1) choice.separationPx = std::hypot(p0->x - p1->x, p0->y - p1->y);
+  choice.separationPx = separation(pose, choice.radiusShare[best] * ringRadius, camera);
   if (choice.separationPx < options.minSeparationPx) return choice;
   if (choice.strength[best] >= options.minStep &&
       choice.strength[best] >= options.minRatio * choice.strength[1 - best]) {

@@ -56,7 +56,7 @@ class PoseTrack {
   // Beyond this the sum stops growing, so that a few frames saying otherwise can still turn it.
   static constexpr double kMaxEvidence = 4.0;
   // A track this sure asks the partner only every kSettledEvery frames.
-  static constexpr double kSettledEvidence = 3.0;
+  static constexpr double kSettledEvidence = 1.0;
   static constexpr int kSettledEvery = 10;
   int sinceScan_ = 0;
   double lastSeconds_ = 0;
