@@ -1,5 +1,7 @@
 #include "eval/pose_metrics.h"
 
+#include "eval/sequence_metrics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,14 +15,6 @@ namespace {
 
 double degreesBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
   return std::atan2(u.cross(v).norm(), u.dot(v)) * 180.0 / M_PI;
-}
-
-// Nearest-rank percentile of `v` (sorted here).
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t rank = static_cast<size_t>(std::ceil(p / 100.0 * v.size()));
-  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
 double tiltOf(const PoseValue& p) {
@@ -54,10 +48,10 @@ PoseBin binOf(const std::vector<PoseSample>& samples, double lo, double hi,
       }
     }
   }
-  bin.rangeErrMedian = percentile(rangeErr, 50);
-  bin.rangeErrP95 = percentile(rangeErr, 95);
-  bin.normalErrMedian = percentile(normalErr, 50);
-  bin.normalErrP95 = percentile(normalErr, 95);
+  bin.rangeErrMedian = quantile(rangeErr, 0.5);
+  bin.rangeErrP95 = quantile(rangeErr, 0.95);
+  bin.normalErrMedian = quantile(normalErr, 0.5);
+  bin.normalErrP95 = quantile(normalErr, 0.95);
   return bin;
 }
 

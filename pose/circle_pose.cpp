@@ -96,7 +96,11 @@ std::optional<Ellipse> imageOfPose(const CirclePose& pose, double radius,
   h.col(0) = K * u;
   h.col(1) = K * v;
   h.col(2) = K * pose.position;
-  const Eigen::Matrix3d hinv = h.inverse();
+  return imageOfPlaneCircle(h, radius);
+}
+
+std::optional<Ellipse> imageOfPlaneCircle(const Eigen::Matrix3d& planeToImage, double radius) {
+  const Eigen::Matrix3d hinv = planeToImage.inverse();
   const Eigen::Matrix3d plane = Eigen::Vector3d(1, 1, -radius * radius).asDiagonal();
   const Eigen::Matrix3d m = hinv.transpose() * plane * hinv;
   Conic c;

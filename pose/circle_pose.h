@@ -40,6 +40,11 @@ double angleDegrees(const Eigen::Vector3d& u, const Eigen::Vector3d& v);
 // Pixel of camera-frame point X in the undistorted image (X.z() > 0).
 Eigen::Vector2d projectPinhole(const Eigen::Matrix3d& K, const Eigen::Vector3d& X);
 
+// The image of the circle of `radius` about the origin of a plane whose points (u, v, 1) the
+// homography `planeToImage` maps to the image: the circle's conic pushed through it. None when
+// it does not image as an ellipse (behind the camera, or through it).
+std::optional<Ellipse> imageOfPlaneCircle(const Eigen::Matrix3d& planeToImage, double radius);
+
 // The image of the circle of `radius` about `pose` in the undistorted image: the ellipse a
 // detector would report for it (the inverse of circlePoses, used by tests and the synth).
 std::optional<Ellipse> imageOfPose(const CirclePose& pose, double radius, const Eigen::Matrix3d& K);

@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include "pose/circle_pose.h"
+
 namespace dockring {
 
 namespace {
@@ -99,15 +101,7 @@ Eigen::Matrix3d planeToImage(const ApproachPose& p, int width, int height) {
 
 std::optional<Ellipse> imageOfCircle(const ApproachPose& pose, double radius, int width,
                                      int height) {
-  const Eigen::Matrix3d h = planeToImage(pose, width, height);
-  const Eigen::Matrix3d hInv = h.inverse();
-  const Eigen::Matrix3d circle = Eigen::Vector3d(1, 1, -radius * radius).asDiagonal();
-  const Eigen::Matrix3d m = hInv.transpose() * circle * hInv;
-  Conic k;
-  k << m(0, 0), 2 * m(0, 1), m(1, 1), 2 * m(0, 2), 2 * m(1, 2), m(2, 2);
-  Ellipse e;
-  if (!conicToEllipse(k, &e)) return std::nullopt;
-  return e;
+  return imageOfPlaneCircle(planeToImage(pose, width, height), radius);
 }
 
 }  // namespace dockring

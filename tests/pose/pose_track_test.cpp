@@ -4,12 +4,20 @@
 #include <opencv2/imgproc.hpp>
 
 namespace dockring {
+namespace {
 
-TEST_CASE("a pose track keeps one branch over an approach and measures the closing speed") {
+CameraModel vgaCamera() {
   CameraModel camera;
   camera.K << 500, 0, 319.5, 0, 500, 239.5, 0, 0, 1;
   camera.width = 640;
   camera.height = 480;
+  return camera;
+}
+
+}  // namespace
+
+TEST_CASE("a pose track keeps one branch over an approach and measures the closing speed") {
+  const CameraModel camera = vgaCamera();
   RingPoseOptions options;
   options.ringRadius = 0.5;
   PoseTrack track(camera, options);
@@ -40,10 +48,7 @@ TEST_CASE("a pose track keeps one branch over an approach and measures the closi
 }
 
 TEST_CASE("a pose track refuses frames that are no exact scale of the calibration") {
-  CameraModel camera;
-  camera.K << 500, 0, 319.5, 0, 500, 239.5, 0, 0, 1;
-  camera.width = 640;
-  camera.height = 480;
+  const CameraModel camera = vgaCamera();
   RingPoseOptions options;
   options.ringRadius = 0.5;
   PoseTrack track(camera, options);
@@ -84,10 +89,7 @@ cv::Mat hatchInFace(const Eigen::Matrix3d& k, const CirclePose& pose, double rad
 }  // namespace
 
 TEST_CASE("the face's outer edge tells the true pose from the mirror one") {
-  CameraModel camera;
-  camera.K << 500, 0, 319.5, 0, 500, 239.5, 0, 0, 1;
-  camera.width = 640;
-  camera.height = 480;
+  const CameraModel camera = vgaCamera();
   RingPoseOptions options;
   options.ringRadius = 0.5;
   const Eigen::Vector3d normals[] = {Eigen::Vector3d(0.5, 0.2, -1).normalized(),
