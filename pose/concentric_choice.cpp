@@ -5,7 +5,6 @@
 #include <vector>
 
 #include <Eigen/Geometry>
-#include <opencv2/imgproc.hpp>
 
 namespace dockring {
 
@@ -25,13 +24,19 @@ std::string ConcentricChoiceOptions::Check() const {
 
 namespace {
 
-double bilinear(const cv::Mat& gray, const Eigen::Vector2d& p) {
+// Grey level of pixel (x, y) of an 8-bit gray or BGR frame (BGR weighted as cv::cvtColor does):
+// only the few thousand pixels sampled are converted, not the frame.
+double grey(const cv::Mat& frame, int x, int y) {
+  const uint8_t* p = frame.ptr<uint8_t>(y) + x * frame.channels();
+  return frame.channels() == 1 ? p[0] : 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2];
+}
+
+double bilinear(const cv::Mat& frame, const Eigen::Vector2d& p) {
   const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
-  if (x < 0 || y < 0 || x + 1 >= gray.cols || y + 1 >= gray.rows) return NAN;
+  if (x < 0 || y < 0 || x + 1 >= frame.cols || y + 1 >= frame.rows) return NAN;
   const double fx = p.x() - x, fy = p.y() - y;
-  const uint8_t* r0 = gray.ptr<uint8_t>(y);
-  const uint8_t* r1 = gray.ptr<uint8_t>(y + 1);
-  return (1 - fy) * ((1 - fx) * r0[x] + fx * r0[x + 1]) + fy * ((1 - fx) * r1[x] + fx * r1[x + 1]);
+  return (1 - fy) * ((1 - fx) * grey(frame, x, y) + fx * grey(frame, x + 1, y)) +
+         fy * ((1 - fx) * grey(frame, x, y + 1) + fx * grey(frame, x + 1, y + 1));
 }
 
 // Grey-level step from inside to outside across the circle of `radius` about `pose`, times
@@ -115,9 +120,8 @@ ConcentricChoice choosePoseByPartner(const cv::Mat& frame, Polarity ring, const 
                                      const ConcentricChoiceOptions& options) {
   ConcentricChoice choice;
   if (!options.enabled) return choice;
-  cv::Mat gray = frame;
-  if (frame.channels() == 3) cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
-  if (gray.type() != CV_8UC1) return choice;
+  if (frame.type() != CV_8UC1 && frame.type() != CV_8UC3) return choice;
+  const cv::Mat& gray = frame;
   // The partner has the other polarity: around a dark hatch, a face brighter than what is
   // outside it; inside a dark band, a bright disk.
   const double sign = ring == Polarity::DarkInside ? 1.0 : -1.0;
