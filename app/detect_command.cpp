@@ -72,12 +72,8 @@ bool writeAnnotated(const std::string& dir, const std::string& imagePath, const 
 // as frames 1/30 s apart (stills carry no time, so no closing speed is claimed).
 void addPoses(const cv::Mat& image, const Detection& d, bool sequence, int frameIndex,
               PoseTrack* poses, nlohmann::ordered_json* line) {
-  for (size_t i = 0; i < d.ellipses.size(); ++i) {
-    if (!sequence || i > 0) poses->reset();
-    const auto pose = poses->update(image, d.ellipses[i], frameIndex / 30.0);
-    (*line)["ellipses"][i]["pose"] =
-        pose ? poseToJson(*pose, std::nullopt) : nlohmann::ordered_json(nullptr);
-  }
+  addPosesToJson(poses->updateAll(image, d.ellipses, frameIndex / 30.0, sequence), std::nullopt,
+                 line);
 }
 
 }  // namespace

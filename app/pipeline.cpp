@@ -91,10 +91,7 @@ bool addPoses(PoseTrack* pose, bool tracking, FrameResult* r, std::string* error
       r->frame.clock != FrameClock::None
           ? r->frame.timestamp
           : std::chrono::duration<double>(r->frame.received.time_since_epoch()).count();
-  for (size_t i = 0; i < r->detection.ellipses.size(); ++i) {
-    if (!tracking || i > 0) pose->reset();
-    r->poses.push_back(pose->update(r->frame.image, r->detection.ellipses[i], seconds));
-  }
+  r->poses = pose->updateAll(r->frame.image, r->detection.ellipses, seconds, tracking);
   if (tracking && !r->poses.empty() && r->poses[0]) r->closingSpeed = pose->closingSpeed();
   return true;
 }

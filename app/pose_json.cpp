@@ -54,4 +54,13 @@ nlohmann::ordered_json poseToJson(const RingPose& pose, std::optional<double> cl
   return j;
 }
 
+void addPosesToJson(const std::vector<std::optional<RingPose>>& poses,
+                    std::optional<double> closingSpeed, nlohmann::ordered_json* line) {
+  auto& ellipses = (*line)["ellipses"];
+  for (size_t i = 0; i < poses.size() && i < ellipses.size(); ++i) {
+    ellipses[i]["pose"] = poses[i] ? poseToJson(*poses[i], i == 0 ? closingSpeed : std::nullopt)
+                                   : nlohmann::ordered_json(nullptr);
+  }
+}
+
 }  // namespace dockring

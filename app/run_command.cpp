@@ -75,11 +75,7 @@ nlohmann::ordered_json runResultToJson(const FrameResult& r,
   const nlohmann::ordered_json detection =
       detectionToJson(frameName(r), r.frame.image.cols, r.frame.image.rows, r.detection);
   for (auto it = detection.begin(); it != detection.end(); ++it) j[it.key()] = it.value();
-  for (size_t i = 0; i < r.poses.size() && i < j["ellipses"].size(); ++i) {
-    j["ellipses"][i]["pose"] = r.poses[i]
-                                   ? poseToJson(*r.poses[i], i == 0 ? r.closingSpeed : std::nullopt)
-                                   : nlohmann::ordered_json(nullptr);
-  }
+  addPosesToJson(r.poses, r.closingSpeed, &j);
   return j;
 }
 

@@ -121,7 +121,6 @@ ConcentricChoice choosePoseByPartner(const cv::Mat& frame, Polarity ring, const 
   ConcentricChoice choice;
   if (!options.enabled) return choice;
   if (frame.type() != CV_8UC1 && frame.type() != CV_8UC3) return choice;
-  const cv::Mat& gray = frame;
   // The partner has the other polarity: around a dark hatch, a face brighter than what is
   // outside it; inside a dark band, a bright disk.
   const double sign = ring == Polarity::DarkInside ? 1.0 : -1.0;
@@ -131,16 +130,13 @@ ConcentricChoice choosePoseByPartner(const cv::Mat& frame, Polarity ring, const 
     return choice;
   }
   for (int i = 0; i < 2; ++i) {
-    choice.strength[i] = bestPartner(gray, camera, pose.solutions[i].pose, ringRadius, ringPx, sign,
-                                     options, &choice.radiusShare[i]);
+    choice.strength[i] = bestPartner(frame, camera, pose.solutions[i].pose, ringRadius, ringPx,
+                                     sign, options, &choice.radiusShare[i]);
   }
   const int best = choice.strength[1] > choice.strength[0] ? 1 : 0;
   choice.separationPx = separation(pose, choice.radiusShare[best] * ringRadius, camera);
-  if (choice.separationPx < options.minSeparationPx) return choice;
-  if (choice.strength[best] >= options.minStep &&
-      choice.strength[best] >= options.minRatio * choice.strength[1 - best]) {
-    choice.solution = best;
-  }
+  choice.heard =
+      choice.strength[best] >= options.minStep && choice.separationPx >= options.minSeparationPx;
   return choice;
 }
 

@@ -26,8 +26,10 @@ struct ConcentricChoiceOptions {
   // The step across the edge, either side of the predicted circle, pixels.
   double acrossPx = 1.0;
   // The winner's edge strength (mean grey-level step of the partner's polarity) must be at least
-  // this, and this many times the other solution's best.
+  // this for the partner to be heard ...
   double minStep = 6.0;
+  // ... and a track is decided once the log strength ratios it heard sum to log(minRatio): one
+  // frame with a ratio this large, or several weaker ones agreeing.
   double minRatio = 1.5;
   // The two solutions' predictions of the partner must lie this many pixels apart: closer, a
   // ring too small or too square on cannot tell them apart, and what edge lies a little off
@@ -37,10 +39,11 @@ struct ConcentricChoiceOptions {
   std::string Check() const;
 };
 
-// What the partner said: the index of the true solution (0 or 1), or -1 when neither is clearly
-// better; each solution's best edge strength and the radius share where it was found.
+// What the partner said: whether it was heard at all (the winner's edge at least minStep, the two
+// predictions minSeparationPx apart), each solution's best edge strength and the radius share
+// where it was found; the caller weighs the strengths (pose_track.h sums their log ratio).
 struct ConcentricChoice {
-  int solution = -1;
+  bool heard = false;
   double strength[2] = {0, 0};
   double radiusShare[2] = {0, 0};
   double separationPx = 0;  // between the two predictions of the winner's partner

@@ -47,11 +47,9 @@ std::optional<RingPose> PoseTrack::update(const cv::Mat& frame, const DetectedEl
     sinceScan_ = 0;
     const ConcentricChoice byPartner =
         choosePoseByPartner(frame, ring.polarity, camera_, options_.ringRadius, *pose, partner_);
-    const double s0 = byPartner.strength[0], s1 = byPartner.strength[1];
-    heard = partner_.enabled && std::max(s0, s1) >= partner_.minStep &&
-            byPartner.separationPx >= partner_.minSeparationPx;
+    heard = byPartner.heard;
     if (heard) {
-      const double say = std::log((s0 + 1) / (s1 + 1));
+      const double say = std::log((byPartner.strength[0] + 1) / (byPartner.strength[1] + 1));
       evidence_ = std::min(kMaxEvidence,
                            evidence_ + std::clamp(say, -kMaxFrameEvidence, kMaxFrameEvidence));
     }
@@ -66,11 +64,21 @@ std::optional<RingPose> PoseTrack::update(const cv::Mat& frame, const DetectedEl
                                  : PoseChoice::Continuity;
   if (!recent) ranges_.clear();
   last_ = pose->solutions[0].pose;
-  lastAmbiguous_ = pose->ambiguous;
   lastSeconds_ = seconds;
   ranges_.emplace_back(seconds, last_->position.norm());
   while (ranges_.size() > kSpeedWindow) ranges_.pop_front();
   return pose;
+}
+
+std::vector<std::optional<RingPose>> PoseTrack::updateAll(
+    const cv::Mat& frame, const std::vector<DetectedEllipse>& ellipses, double seconds,
+    bool follow) {
+  std::vector<std::optional<RingPose>> poses;
+  for (size_t i = 0; i < ellipses.size(); ++i) {
+    if (!follow || i > 0) reset();
+    poses.push_back(update(frame, ellipses[i], seconds));
+  }
+  return poses;
 }
 
 std::optional<double> PoseTrack::closingSpeed() const {

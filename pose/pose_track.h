@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -31,6 +32,12 @@ class PoseTrack {
   // reaches log(partner.minRatio).
   std::optional<RingPose> update(const cv::Mat& frame, const DetectedEllipse& ring, double seconds);
 
+  // The poses of a frame's reported ellipses, one each (none where the cone gave none). Only the
+  // first, with `follow` (a tracked ring), continues the track; every other one is taken alone.
+  std::vector<std::optional<RingPose>> updateAll(const cv::Mat& frame,
+                                                 const std::vector<DetectedEllipse>& ellipses,
+                                                 double seconds, bool follow);
+
   // Range rate over the recent poses, metres a second, positive approaching; none with fewer
   // than three poses in the window.
   std::optional<double> closingSpeed() const;
@@ -48,7 +55,6 @@ class PoseTrack {
   RingPoseOptions options_;
   ConcentricChoiceOptions partner_;
   std::optional<CirclePose> last_;
-  bool lastAmbiguous_ = true;
   // Log-likelihood-like sum, over the track, of how much better the preferred solution
   // explains the ring's concentric partner than the other (each frame's say bounded).
   double evidence_ = 0;
