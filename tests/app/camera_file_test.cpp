@@ -6,22 +6,19 @@
 #include <fstream>
 #include <sstream>
 
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
 #include "app/detect_command.h"
 #include "app/run_command.h"
 #include "app/synth_command.h"
 #include "eval/dataset.h"
+#include "tests/scratch_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-// One folder per process: ctest runs the cases side by side.
-const fs::path kDir =
-    fs::temp_directory_path() / ("dockring_camera_file_test_" + std::to_string(getpid()));
+const fs::path kDir = dockring::test::scratchDir() / "camera_file";
 
 std::string write(const std::string& name, const std::string& text) {
   fs::create_directories(kDir);

@@ -10,6 +10,7 @@
 #include "tests/ffprobe.h"
 #include "tests/file_text.h"
 #include "tests/json_lines.h"
+#include "tests/scratch_dir.h"
 
 namespace dockring {
 
@@ -18,7 +19,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const fs::path kDir = fs::temp_directory_path() / "dockring_output_faults";
+const fs::path kDir = dockring::test::scratchDir() / "dockring_output_faults";
 
 // `dockring run ARGS` under a file size limit of `kilobytes` (bash's ulimit -f counts KiB).
 test::ChildProcess runLimited(int kilobytes, const std::string& args, const fs::path& err) {

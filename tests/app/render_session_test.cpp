@@ -12,6 +12,7 @@
 #include "tests/child_process.h"
 #include "tests/ffprobe.h"
 #include "tests/json_lines.h"
+#include "tests/scratch_dir.h"
 
 namespace dockring {
 
@@ -20,7 +21,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const fs::path kDir = fs::temp_directory_path() / "dockring_render_test";
+const fs::path kDir = dockring::test::scratchDir() / "dockring_render_test";
 
 bool isGreen(const cv::Vec3b& p) {
   return p[1] > 180 && p[0] < 110 && p[2] < 110;

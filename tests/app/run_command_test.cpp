@@ -11,6 +11,7 @@
 #include "app/synth_command.h"
 #include "tests/capture/test_video.h"
 #include "tests/json_lines.h"
+#include "tests/scratch_dir.h"
 
 namespace dockring {
 
@@ -18,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kDir = fs::temp_directory_path() / "dockring_run_test";
+const fs::path kDir = dockring::test::scratchDir() / "dockring_run_test";
 
 const std::string& approachMp4() {
   static const std::string path = [] {
@@ -125,6 +126,7 @@ TEST_CASE("the simulator runs live, bounded by --frames", "[run]") {
   args.sourceOptions.fps = 100;
   args.frames = 12;
   args.quiet = true;
+  fs::create_directories(kDir);
   args.detections = (kDir / "synth.jsonl").string();
   std::ostringstream out, err;
   REQUIRE(runRun(args, nullptr, out, err) == 0);

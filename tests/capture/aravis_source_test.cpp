@@ -16,6 +16,7 @@
 
 #include "detector/detector.h"
 #include "tests/file_text.h"
+#include "tests/scratch_dir.h"
 #include "tests/test_scenes.h"
 
 extern char** environ;
@@ -91,7 +92,7 @@ int wholeJsonLines(const fs::path& p) {
   return n;
 }
 
-const fs::path kDir = fs::temp_directory_path() / "dockring_aravis_test";
+const fs::path kDir = dockring::test::scratchDir() / "dockring_aravis_test";
 
 }  // namespace
 

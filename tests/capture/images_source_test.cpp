@@ -1,4 +1,5 @@
 #include "capture/images_source.h"
+#include "tests/scratch_dir.h"
 
 #include <filesystem>
 #include <fstream>
@@ -12,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("dockring_images_" + name);
+  const fs::path dir = dockring::test::scratchDir() / ("dockring_images_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

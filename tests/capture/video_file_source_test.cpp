@@ -9,13 +9,14 @@
 
 #include "detector/detector.h"
 #include "tests/capture/test_video.h"
+#include "tests/scratch_dir.h"
 
 namespace dockring {
 
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kDir = fs::temp_directory_path() / "dockring_video_source";
+const fs::path kDir = dockring::test::scratchDir() / "dockring_video_source";
 
 std::string synthMp4() {
   static const std::string path = [] {

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "eval/condition_bins.h"
+#include "tests/scratch_dir.h"
 
 namespace {
 const dockring::BinCount* find(const std::vector<dockring::BinCount>& bins, const std::string& g,
@@ -78,7 +79,7 @@ TEST_CASE("bins sort by their numbers and plot as bars, false alarms in red") {
   }
   CHECK(contrast == std::vector<std::string>{"< 20 grey", ">= 80 grey"});
 
-  const auto path = std::filesystem::temp_directory_path() / "dockring_bins_plot_test.png";
+  const auto path = dockring::test::scratchDir() / "dockring_bins_plot_test.png";
   std::string error;
   REQUIRE(dockring::plotBins(bins, path.string(), &error));
   const cv::Mat img = cv::imread(path.string());

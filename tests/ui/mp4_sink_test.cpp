@@ -7,13 +7,14 @@
 #include <catch2/catch.hpp>
 
 #include "tests/ffprobe.h"
+#include "tests/scratch_dir.h"
 
 namespace dockring {
 
 namespace fs = std::filesystem;
 
 TEST_CASE("every frame written is in the H.264 MP4, odd sizes padded and said", "[mp4]") {
-  const fs::path dir = fs::temp_directory_path() / "dockring_mp4_sink";
+  const fs::path dir = dockring::test::scratchDir() / "dockring_mp4_sink";
   fs::create_directories(dir);
   const std::string path = (dir / "odd.mp4").string();
   std::string error;
@@ -32,7 +33,7 @@ TEST_CASE("an MP4 path that cannot be written is refused before any frame", "[mp
   std::string error;
   CHECK_FALSE(Mp4Sink::open("/no/such/folder/out.mp4", 30, &error));
   CHECK(error == "cannot write /no/such/folder/out.mp4 (no folder /no/such/folder)");
-  CHECK_FALSE(Mp4Sink::open(fs::temp_directory_path().string(), 30, &error));
+  CHECK_FALSE(Mp4Sink::open(dockring::test::scratchDir().string(), 30, &error));
   CHECK(error.find("is a folder") != std::string::npos);
 }
 

@@ -1,4 +1,5 @@
 #include "ui/png_sink.h"
+#include "tests/scratch_dir.h"
 
 #include <filesystem>
 
@@ -10,7 +11,7 @@ namespace dockring {
 namespace fs = std::filesystem;
 
 TEST_CASE("numbered PNGs, one per frame, as written", "[png]") {
-  const fs::path dir = fs::temp_directory_path() / "dockring_png_sink" / "nested";
+  const fs::path dir = dockring::test::scratchDir() / "dockring_png_sink" / "nested";
   fs::remove_all(dir.parent_path());
   std::string error;
   auto sink = PngSink::open(dir.string(), &error);

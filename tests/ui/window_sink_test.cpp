@@ -13,6 +13,7 @@
 
 #include "synth/synth_sequence.h"
 #include "tests/child_process.h"
+#include "tests/scratch_dir.h"
 
 namespace dockring {
 
@@ -21,7 +22,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const fs::path kDir = fs::temp_directory_path() / "dockring_window_test";
+const fs::path kDir = dockring::test::scratchDir() / "dockring_window_test";
 
 std::string capture(const std::string& cmd) {
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
