@@ -42,11 +42,19 @@ int evalDataset(const EvalArgs& args, const DetectionsFile& file, std::ostream& 
   }
   MatchCounts total;
   int missing = 0;
+  std::vector<Eigen::Vector2d> offsets;
   for (const DatasetImage& image : set) {
     auto it = dets.find(fs::path(image.imagePath).filename().string());
     if (it == dets.end()) ++missing;
-    total += matchEllipses(it == dets.end() ? std::vector<Ellipse>{} : it->second, image.truth);
+    total += matchEllipses(it == dets.end() ? std::vector<Ellipse>{} : it->second, image.truth,
+                           0.8, &offsets);
   }
+  std::vector<double> dx, dy;
+  for (const Eigen::Vector2d& o : offsets) {
+    dx.push_back(o.x());
+    dy.push_back(o.y());
+  }
+  const double offsetX = quantile(dx, 0.5), offsetY = quantile(dy, 0.5);
   if (args.json) {
     out << nlohmann::ordered_json{{"dataset", args.dataset},
                                   {"images", set.size()},
@@ -57,7 +65,8 @@ int evalDataset(const EvalArgs& args, const DetectionsFile& file, std::ostream& 
                                   {"precision", total.precision()},
                                   {"recall", total.recall()},
                                   {"f_measure", total.fMeasure()},
-                                  {"mean_total_ms", mean(file.totalMs)}}
+                                  {"mean_total_ms", mean(file.totalMs)},
+                                  {"median_centre_offset", {offsetX, offsetY}}}
                .dump()
         << "\n";
   } else {
@@ -65,7 +74,9 @@ int evalDataset(const EvalArgs& args, const DetectionsFile& file, std::ostream& 
         << total.detections << " detections, " << total.truePositives << " right (IoU >= 0.8)\n"
         << "precision " << total.precision() << "  recall " << total.recall() << "  F "
         << total.fMeasure() << "\n"
-        << "mean detection time " << mean(file.totalMs) << " ms per image (ms.total)\n";
+        << "mean detection time " << mean(file.totalMs) << " ms per image (ms.total)\n"
+        << "median centre offset of the right ones (truth - detection) " << offsetX << ", "
+        << offsetY << " px\n";
     if (missing > 0) out << "warning: " << missing << " images have no detections line\n";
   }
   return 0;

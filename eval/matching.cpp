@@ -3,7 +3,8 @@
 namespace dockring {
 
 MatchCounts matchEllipses(const std::vector<Ellipse>& detections,
-                          const std::vector<Ellipse>& truths, double minIoU) {
+                          const std::vector<Ellipse>& truths, double minIoU,
+                          std::vector<Eigen::Vector2d>* offsets) {
   MatchCounts counts;
   counts.detections = static_cast<int>(detections.size());
   counts.truths = static_cast<int>(truths.size());
@@ -22,6 +23,7 @@ MatchCounts matchEllipses(const std::vector<Ellipse>& detections,
     if (best >= 0) {
       taken[best] = true;
       ++counts.truePositives;
+      if (offsets) offsets->emplace_back(truths[best].x - d.x, truths[best].y - d.y);
     }
   }
   return counts;

@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "detector/ellipse_geometry.h"
 
 namespace dockring {
@@ -28,8 +30,11 @@ struct MatchCounts {
 };
 
 // Matches `detections` (best first) to `truths` greedily: each detection takes the unmatched
-// truth of highest IoU, if that IoU is at least `minIoU`.
+// truth of highest IoU, if that IoU is at least `minIoU`. With `offsets`, each match's truth
+// centre minus its detection centre is appended (a set annotated with another pixel origin
+// shows as a constant offset).
 MatchCounts matchEllipses(const std::vector<Ellipse>& detections,
-                          const std::vector<Ellipse>& truths, double minIoU = 0.8);
+                          const std::vector<Ellipse>& truths, double minIoU = 0.8,
+                          std::vector<Eigen::Vector2d>* offsets = nullptr);
 
 }  // namespace dockring

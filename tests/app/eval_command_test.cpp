@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -46,4 +47,29 @@ TEST_CASE("eval refuses a missing detections file and a bad data set name") {
   err.str("");
   CHECK(dockring::runEval(args, out, err) == 2);
   CHECK(err.str().find("coins") != std::string::npos);
+}
+
+TEST_CASE("eval --dataset scores a set and reports the matches' median centre offset") {
+  // A one-image set in Prasad+'s layout; its truth in degrees, the detection 1 px up and left of
+  // it (as a set annotated from pixel origin 1 would show), and one false detection.
+  std::filesystem::create_directories("eval_set/images");
+  std::filesystem::create_directories("eval_set/gt");
+  std::ofstream("eval_set/images/a.jpg") << "not read";
+  std::ofstream("eval_set/gt/a.jpg.gt.txt") << "1\n101 81 40 30 10\n";
+  std::ofstream("eval_set_dets.jsonl")
+      << R"({"image": "a.jpg", "ellipses": [{"x": 100, "y": 80, "a": 40, "b": 30, "angle": 10},)"
+      << R"( {"x": 20, "y": 20, "a": 5, "b": 5, "angle": 0}], "ms": {"total": 2.0}})"
+      << "\n";
+  dockring::EvalArgs args;
+  args.dataset = "prasad_plus";
+  args.datasetDir = "eval_set";
+  args.detections = "eval_set_dets.jsonl";
+  args.json = true;
+  std::ostringstream out, err;
+  REQUIRE(dockring::runEval(args, out, err) == 0);
+  const auto j = nlohmann::json::parse(out.str());
+  CHECK(j["true_positives"] == 1);
+  CHECK(j["precision"].get<double>() == Approx(0.5));
+  CHECK(j["median_centre_offset"][0].get<double>() == Approx(1.0));
+  CHECK(j["median_centre_offset"][1].get<double>() == Approx(1.0));
 }

@@ -30,3 +30,13 @@ TEST_CASE("counts add up over a set") {
   CHECK(total.detections == 2);
   CHECK(total.truths == 2);
 }
+
+TEST_CASE("the offsets are each match's truth centre minus its detection's") {
+  std::vector<Eigen::Vector2d> offsets;
+  const Ellipse t{100, 100, 50, 40, 0.3}, far{300, 300, 20, 20, 0};
+  // One detection shifted by (-1, -1.5) from its truth; one matching nothing adds no offset.
+  dockring::matchEllipses({{99, 98.5, 50, 40, 0.3}, {10, 10, 5, 5, 0}}, {t, far}, 0.8, &offsets);
+  REQUIRE(offsets.size() == 1);
+  CHECK(offsets[0].x() == Approx(1.0));
+  CHECK(offsets[0].y() == Approx(1.5));
+}
