@@ -46,8 +46,8 @@ int evalDataset(const EvalArgs& args, const DetectionsFile& file, std::ostream& 
   for (const DatasetImage& image : set) {
     auto it = dets.find(fs::path(image.imagePath).filename().string());
     if (it == dets.end()) ++missing;
-    total += matchEllipses(it == dets.end() ? std::vector<Ellipse>{} : it->second, image.truth,
-                           0.8, &offsets);
+    total += matchEllipses(it == dets.end() ? std::vector<Ellipse>{} : it->second, image.truth, 0.8,
+                           &offsets);
   }
   std::vector<double> dx, dy;
   for (const Eigen::Vector2d& o : offsets) {

@@ -65,11 +65,21 @@ double msSince(Clock::time_point t0) {
 }  // namespace
 
 std::string DetectorOptions::Check() const {
-  for (const std::string& problem : {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(),
-                                     validation.Check(), selection.Check(), refinement.Check(),
-                                     visible.Check(), secondLook.Check(), concentric.Check()}) {
+  for (const std::string& problem :
+       {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
+        selection.Check(), refinement.Check(), visible.Check(), secondLook.Check(),
+        concentric.Check(), all.Check()}) {
     if (!problem.empty()) return problem;
   }
+  return "";
+}
+
+std::string AllModeOptions::Check() const {
+  if (!(cannyLow > 0 && cannyLow <= cannyHigh)) {
+    return "all.canny_low must be > 0 and <= all.canny_high";
+  }
+  if (!(supportCosine >= -1 && supportCosine <= 1)) return "all.support_cosine must be in [-1, 1]";
+  if (maxTriplets < 1) return "all.max_triplets must be >= 1";
   return "";
 }
 
@@ -121,7 +131,16 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   ArcOptions arcOptions = options_.arcs;
   arcOptions.keepBrightInside = arcOptions.keepBrightInside && mode == DetectMode::All;
   grouping_ = options_.grouping;
-  search(image, options_.edges, arcOptions, &result.ms);
+  // All-ellipses mode has its own edge thresholds and support direction (AllModeOptions).
+  EdgeOptions edgeOptions = options_.edges;
+  validation_ = options_.validation;
+  if (mode == DetectMode::All) {
+    edgeOptions.cannyLow = options_.all.cannyLow;
+    edgeOptions.cannyHigh = options_.all.cannyHigh;
+    validation_.supportCosine = options_.all.supportCosine;
+    grouping_.maxTriplets = options_.all.maxTriplets;
+  }
+  search(image, edgeOptions, arcOptions, &result.ms);
   select(&result);
 
   const SecondLookOptions& look = options_.secondLook;
@@ -163,7 +182,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
 
   auto t = Clock::now();
   for (auto& e : result.ellipses) {
-    refineEllipse(edges_, options_.validation, options_.refinement, &refinePoints_, &e);
+    refineEllipse(edges_, validation_, options_.refinement, &refinePoints_, &e);
   }
   result.ms.refine = msSince(t);
   result.ms.total = msSince(start);
@@ -197,7 +216,7 @@ void EllipseDetector::select(Detection* result) {
     if (options_.concentric.enabled) {
       for (DetectedEllipse& c : candidates_) {
         if (!ringEligible(c, options_.selection)) continue;
-        c.partnerScale = concentricPartner(edges_, c.ellipse, c.polarity, options_.validation,
+        c.partnerScale = concentricPartner(edges_, c.ellipse, c.polarity, validation_,
                                            options_.concentric, &partnerScratch_);
       }
     }
@@ -212,23 +231,22 @@ void EllipseDetector::select(Detection* result) {
 }
 
 bool EllipseDetector::wholeSupported(const Ellipse& e, int count, DetectedEllipse* c) {
-  const double minSupport = count == 2                  ? options_.validation.minSupportTwoArcs
+  const double minSupport = count == 2                  ? validation_.minSupportTwoArcs
                             : mode_ == DetectMode::Ring ? options_.selection.minSupportRing
                                                         : options_.selection.minSupportAll;
-  const PerimeterSupport s =
-      perimeterSupport(edges_, e, c->polarity, options_.validation, minSupport);
+  const PerimeterSupport s = perimeterSupport(edges_, e, c->polarity, validation_, minSupport);
   c->support = s.support;
   c->tightSupport = s.tightSupport;
-  return s.insideShare >= options_.validation.minInsideShare && s.support >= minSupport;
+  return s.insideShare >= validation_.minInsideShare && s.support >= minSupport;
 }
 
 bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse* c) {
   const VisibleSupportOptions& vo = options_.visible;
   const PerimeterSupport s =
-      perimeterSupport(edges_, e, c->polarity, options_.validation, vo.minWholeSupport);
+      perimeterSupport(edges_, e, c->polarity, validation_, vo.minWholeSupport);
   c->support = s.support;
   c->tightSupport = s.tightSupport;
-  if (s.insideShare < options_.validation.minInsideShare || s.support < vo.minWholeSupport) {
+  if (s.insideShare < validation_.minInsideShare || s.support < vo.minWholeSupport) {
     return false;
   }
   // Backed nearly all round: no gap to explain.
@@ -237,7 +255,7 @@ bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse
   // occluder or the frame edge explains it (a crescent's or a partial circle's does not).
   const double bar = count == 2 ? vo.minSupportTwoArcs : vo.minSupport;
   const VisibleSupport v =
-      visibleSupport(edges_, e, c->polarity, options_.validation, vo, &sampleStates_, bar);
+      visibleSupport(edges_, e, c->polarity, validation_, vo, &sampleStates_, bar);
   const double minVisible = e.a < vo.smallRing ? vo.minVisibleShareSmall : vo.minVisibleShare;
   if (v.visibleShare < minVisible || v.support < bar || v.explainedGaps > vo.maxGaps) {
     return false;
@@ -266,9 +284,9 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
   DetectedEllipse c;
   c.ellipse = e;
   c.polarity = arcs_.arcs[ids[0]].polarity;
-  c.arcScore = arcScore(arcs_.points, ranges_, e, options_.validation.inlierDistance);
+  c.arcScore = arcScore(arcs_.points, ranges_, e, validation_.inlierDistance);
   bool accepted = false;
-  if (c.arcScore > options_.validation.minArcScore) {
+  if (c.arcScore > validation_.minArcScore) {
     const bool supported = mode_ == DetectMode::Ring && options_.visible.enabled
                                ? ringSupported(e, count, &c)
                                : wholeSupported(e, count, &c);

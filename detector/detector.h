@@ -60,6 +60,25 @@ struct SecondLookOptions {
   std::string Check() const;
 };
 
+// All-ellipses mode's own settings, in place of the ring mode's. Tuned on the Prasad set alone
+// (F 0.449 -> 0.487 there) and checked, untouched, on Prasad+ and Tableware: lower thresholds
+// find the fainter outlines of everyday objects, and a tight support direction keeps texture from
+// backing the extra ellipses they bring. Ring mode keeps EdgeOptions and ValidationOptions,
+// tuned on its own yardstick.
+struct AllModeOptions {
+  // Canny thresholds of all mode, in place of edges.canny_low / canny_high.
+  double cannyLow = 40.0;
+  double cannyHigh = 100.0;
+  // The support test's direction tolerance, in place of validation.support_cosine (0.99 is
+  // about 8 degrees).
+  double supportCosine = 0.99;
+  // In place of grouping.max_triplets: the lower thresholds bring more arcs, and on Prasad the
+  // triplets past the 300th added nothing (F the same at 300 as at 600, a point lower at 100).
+  int maxTriplets = 300;
+
+  std::string Check() const;
+};
+
 struct DetectorOptions {
   EdgeOptions edges;
   ArcOptions arcs;
@@ -71,6 +90,7 @@ struct DetectorOptions {
   VisibleSupportOptions visible;
   SecondLookOptions secondLook;
   ConcentricOptions concentric;
+  AllModeOptions all;
 
   // The first problem of any stage's options, or an empty string.
   std::string Check() const;
@@ -124,6 +144,7 @@ class EllipseDetector {
 
   DetectorOptions options_;
   GroupingOptions grouping_;            // of the look in progress
+  ValidationOptions validation_;        // of the detect() in progress (all mode: its own cosine)
   DetectMode mode_ = DetectMode::Ring;  // of the detect() in progress
   EdgeMap edges_;
   ArcSet arcs_;

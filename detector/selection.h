@@ -11,8 +11,9 @@
 namespace dockring {
 
 struct SelectionOptions {
-  // All-ellipses mode keeps candidates whose perimeter support is at least this.
-  double minSupportAll = 0.5;
+  // All-ellipses mode keeps candidates whose perimeter support is at least this (tuned on
+  // Prasad with AllModeOptions).
+  double minSupportAll = 0.45;
   // Ring mode needs more: it answers with one ellipse or none, and none beats a wrong one.
   double minSupportRing = 0.55;
   // Two candidates are the same ellipse when their regions overlap by at least this IoU.

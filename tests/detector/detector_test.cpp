@@ -82,6 +82,28 @@ TEST_CASE("all mode finds several ellipses of both polarities, best first") {
   }
 }
 
+TEST_CASE("all mode edges its frames with its own thresholds, ring mode with the edges'") {
+  const Ellipse e{160, 120, 70, 50, 0.4};
+  const cv::Mat img = dockring::test::ellipseImage({320, 240}, e, 40, 160);
+  // Thresholds no edge of this image reaches: in `all`, only all mode goes blind...
+  dockring::DetectorOptions blindAll;
+  blindAll.all.cannyLow = 3000;
+  blindAll.all.cannyHigh = 4000;
+  dockring::EllipseDetector a(blindAll);
+  CHECK(a.detect(img, DetectMode::All).ellipses.empty());
+  CHECK(a.detect(img, DetectMode::Ring).ellipses.size() == 1);
+  // ... and in `edges`, only ring mode (its second look too: it lowers them, never raises).
+  dockring::DetectorOptions blindRing;
+  blindRing.edges.cannyLow = 3000;
+  blindRing.edges.cannyHigh = 4000;
+  blindRing.secondLook.enabled = false;
+  dockring::EllipseDetector r(blindRing);
+  CHECK(r.detect(img, DetectMode::Ring).ellipses.empty());
+  const auto all = r.detect(img, DetectMode::All);
+  REQUIRE(all.ellipses.size() >= 1);
+  CHECK(dockring::ellipseIoU(all.ellipses[0].ellipse, e) > 0.95);
+}
+
 TEST_CASE("tiny, empty and odd images give no ellipse and no crash") {
   dockring::EllipseDetector detector;
   CHECK(detector.detect(cv::Mat(), DetectMode::All).ellipses.empty());
@@ -106,6 +128,9 @@ TEST_CASE("invalid options are refused at construction") {
   dockring::DetectorOptions o;
   o.validation.inlierDistance = -1;
   CHECK_THROWS_AS(dockring::EllipseDetector(o), std::invalid_argument);
+  dockring::DetectorOptions swapped;
+  swapped.all.cannyLow = 120;  // above all.canny_high
+  CHECK(swapped.Check() == "all.canny_low must be > 0 and <= all.canny_high");
 }
 
 TEST_CASE("docking_lab photos: ring mode returns the inner ring (IoU >= 0.8, centre within 2 px)") {
@@ -127,12 +152,15 @@ TEST_CASE("docking_lab photos: ring mode returns the inner ring (IoU >= 0.8, cen
   }
 }
 
-TEST_CASE("prasad, all mode, literature protocol: F >= 0.40 (EDCircles' level)") {
+namespace {
+
+// All mode's F-measure on one public set, literature protocol (IoU >= 0.8, one-to-one).
+double allModeF(dockring::DatasetKind kind, const std::string& folder) {
   std::string error;
-  const auto set = dockring::loadDataset(dockring::DatasetKind::Prasad,
-                                         dockring::test::datasetsDir() + "/prasad", &error);
+  const auto set =
+      dockring::loadDataset(kind, dockring::test::datasetsDir() + "/" + folder, &error);
   INFO(error);
-  REQUIRE(set.size() > 150);
+  REQUIRE(set.size() > 90);
   dockring::EllipseDetector detector;
   dockring::MatchCounts total;
   for (const auto& image : set) {
@@ -142,6 +170,20 @@ TEST_CASE("prasad, all mode, literature protocol: F >= 0.40 (EDCircles' level)")
     for (const auto& e : detector.detect(img, DetectMode::All).ellipses) found.push_back(e.ellipse);
     total += dockring::matchEllipses(found, image.truth);
   }
-  WARN("prasad: P " << total.precision() << " R " << total.recall() << " F " << total.fMeasure());
-  CHECK(total.fMeasure() >= 0.40);
+  WARN(folder << ": P " << total.precision() << " R " << total.recall() << " F "
+              << total.fMeasure());
+  return total.fMeasure();
+}
+
+}  // namespace
+
+// Measured 0.487 / 0.581 / 0.518; the bars sit a little below, above EDCircles' on each set
+// (0.409 / 0.559 / 0.339). Prasad is the set all mode was tuned on, the others were not.
+TEST_CASE("all mode on Prasad (IoU 0.8, one-to-one): F >= 0.47") {
+  CHECK(allModeF(dockring::DatasetKind::Prasad, "prasad") >= 0.47);
+}
+
+TEST_CASE("all mode on Prasad+ and Tableware, not tuned on: F >= 0.56 and >= 0.50") {
+  CHECK(allModeF(dockring::DatasetKind::PrasadPlus, "prasad_plus") >= 0.56);
+  CHECK(allModeF(dockring::DatasetKind::Tableware, "tableware") >= 0.50);
 }
