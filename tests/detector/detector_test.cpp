@@ -177,7 +177,7 @@ double allModeF(dockring::DatasetKind kind, const std::string& folder) {
 
 }  // namespace
 
-// Measured 0.487 / 0.581 / 0.518; the bars sit a little below, above EDCircles' on each set
+// Measured 0.487 / 0.589 / 0.510; the bars sit a little below, above EDCircles' on each set
 // (0.409 / 0.559 / 0.339). Prasad is the set all mode was tuned on, the others were not.
 TEST_CASE("all mode on Prasad (IoU 0.8, one-to-one): F >= 0.47") {
   CHECK(allModeF(dockring::DatasetKind::Prasad, "prasad") >= 0.47);
