@@ -85,6 +85,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"all", "canny_high", &o.all.cannyHigh},
       {"all", "support_cosine", &o.all.supportCosine},
       {"all", "max_triplets", &o.all.maxTriplets},
+      {"all", "min_arc_length", &o.all.minArcLength},
       {"concentric", "enabled", &o.concentric.enabled},
       {"concentric", "outer_min", &o.concentric.outerMin},
       {"concentric", "outer_max", &o.concentric.outerMax},

@@ -69,6 +69,10 @@ std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames,
     std::map<std::string, std::vector<double>> samples;
     FrameTimes ft;
     const Detection warm = detector.detect(gray, o.mode);  // also warms the buffers for this size
+    // The floor at the thresholds the mode edges its frames with.
+    const bool all = o.mode == DetectMode::All;
+    const double cannyLow = all ? o.detector.all.cannyLow : o.detector.edges.cannyLow;
+    const double cannyHigh = all ? o.detector.all.cannyHigh : o.detector.edges.cannyHigh;
     if (!warm.ellipses.empty()) ft.full = warm.ellipses[0].ellipse;
     if (i < truths.size()) ft.truth = truths[i];
     for (int r = 0; r < o.repetitions; ++r) {
@@ -80,9 +84,8 @@ std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames,
       samples["validate"].push_back(t.validate);
       samples["refine"].push_back(t.refine);
       samples["total"].push_back(t.total);
-      samples["canny"].push_back(timeMs([&] {
-        cv::Canny(gray, edges, o.detector.edges.cannyLow, o.detector.edges.cannyHigh, 3, true);
-      }));
+      samples["canny"].push_back(
+          timeMs([&] { cv::Canny(gray, edges, cannyLow, cannyHigh, 3, true); }));
 #ifdef DOCKRING_HAVE_XIMGPROC
       samples["edcircles"].push_back(timeMs([&] {
         ed->detectEdges(gray);

@@ -80,6 +80,7 @@ std::string AllModeOptions::Check() const {
   }
   if (!(supportCosine >= -1 && supportCosine <= 1)) return "all.support_cosine must be in [-1, 1]";
   if (maxTriplets < 1) return "all.max_triplets must be >= 1";
+  if (minArcLength < 3) return "all.min_arc_length must be >= 3";
   return "";
 }
 
@@ -130,6 +131,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   mode_ = mode;
   ArcOptions arcOptions = options_.arcs;
   arcOptions.keepBrightInside = arcOptions.keepBrightInside && mode == DetectMode::All;
+  if (mode == DetectMode::All) arcOptions.minLength = options_.all.minArcLength;
   grouping_ = options_.grouping;
   // All-ellipses mode has its own edge thresholds and support direction (AllModeOptions).
   EdgeOptions edgeOptions = options_.edges;

@@ -61,7 +61,7 @@ struct SecondLookOptions {
 };
 
 // All-ellipses mode's own settings, in place of the ring mode's. Tuned on the Prasad set alone
-// (F 0.449 -> 0.487 there) and checked, untouched, on Prasad+ and Tableware: lower thresholds
+// (F 0.449 -> 0.490 there) and checked, untouched, on Prasad+ and Tableware: lower thresholds
 // find the fainter outlines of everyday objects, and a tight support direction keeps texture from
 // backing the extra ellipses they bring. Ring mode keeps EdgeOptions and ValidationOptions,
 // tuned on its own yardstick.
@@ -75,6 +75,9 @@ struct AllModeOptions {
   // In place of grouping.max_triplets: the lower thresholds bring more arcs, and on Prasad the
   // triplets past the 300th added nothing (F the same at 300 as at 600, a point lower at 100).
   int maxTriplets = 300;
+  // In place of arcs.min_length (T_p): fewer, longer arcs to group (F 0.487 -> 0.490 on
+  // Prasad at 14, 0.488 at 16, and less grouping work).
+  int minArcLength = 14;
 
   std::string Check() const;
 };

@@ -104,6 +104,24 @@ TEST_CASE("all mode edges its frames with its own thresholds, ring mode with the
   CHECK(dockring::ellipseIoU(all.ellipses[0].ellipse, e) > 0.95);
 }
 
+TEST_CASE("all mode drops arcs shorter than all.min_arc_length, ring mode than arcs.min_length") {
+  cv::Mat img = dockring::test::ellipseImage({320, 240}, {160, 120, 70, 50, 0.4}, 40, 160);
+  dockring::test::fillEllipse(img, {40, 40, 9, 7, 0}, 40);  // quarter arcs of 10-15 pixels
+  dockring::DetectorOptions o;
+  o.all.minArcLength = 40;
+  dockring::EllipseDetector detector(o);
+  auto shortest = [&] {
+    int n = 1 << 30;
+    for (const auto& arc : detector.arcs().arcs) n = std::min(n, arc.size());
+    return n;
+  };
+  detector.detect(img, DetectMode::All);
+  CHECK(shortest() >= 40);
+  detector.detect(img, DetectMode::Ring);
+  CHECK(shortest() < 40);
+  CHECK(shortest() >= o.arcs.minLength);
+}
+
 TEST_CASE("tiny, empty and odd images give no ellipse and no crash") {
   dockring::EllipseDetector detector;
   CHECK(detector.detect(cv::Mat(), DetectMode::All).ellipses.empty());
@@ -177,13 +195,13 @@ double allModeF(dockring::DatasetKind kind, const std::string& folder) {
 
 }  // namespace
 
-// Measured 0.487 / 0.589 / 0.510; the bars sit a little below, above EDCircles' on each set
-// (0.409 / 0.559 / 0.339). Prasad is the set all mode was tuned on, the others were not.
-TEST_CASE("all mode on Prasad (IoU 0.8, one-to-one): F >= 0.47") {
-  CHECK(allModeF(dockring::DatasetKind::Prasad, "prasad") >= 0.47);
+// Measured here 0.490 / 0.618 / 0.530; the bars sit a little below, above EDCircles' on each
+// set (0.409 / 0.559 / 0.339). Prasad is the set all mode was tuned on, the others were not.
+TEST_CASE("all mode on Prasad (IoU 0.8, one-to-one): F >= 0.48") {
+  CHECK(allModeF(dockring::DatasetKind::Prasad, "prasad") >= 0.48);
 }
 
-TEST_CASE("all mode on Prasad+ and Tableware, not tuned on: F >= 0.56 and >= 0.50") {
-  CHECK(allModeF(dockring::DatasetKind::PrasadPlus, "prasad_plus") >= 0.56);
-  CHECK(allModeF(dockring::DatasetKind::Tableware, "tableware") >= 0.50);
+TEST_CASE("all mode on Prasad+ and Tableware, not tuned on: F >= 0.60 and >= 0.51") {
+  CHECK(allModeF(dockring::DatasetKind::PrasadPlus, "prasad_plus") >= 0.60);
+  CHECK(allModeF(dockring::DatasetKind::Tableware, "tableware") >= 0.51);
 }
