@@ -55,6 +55,10 @@ std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames,
   EllipseDetector detector(o.detector);
   std::vector<FrameTimes> out;
   cv::Mat gray, edges;
+  // The floor at the thresholds the mode edges its frames with.
+  const bool all = o.mode == DetectMode::All;
+  const double cannyLow = all ? o.detector.all.cannyLow : o.detector.edges.cannyLow;
+  const double cannyHigh = all ? o.detector.all.cannyHigh : o.detector.edges.cannyHigh;
 #ifdef DOCKRING_HAVE_XIMGPROC
   cv::Ptr<cv::ximgproc::EdgeDrawing> ed = cv::ximgproc::createEdgeDrawing();
   std::vector<cv::Vec6d> ellipses;
@@ -69,10 +73,6 @@ std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames,
     std::map<std::string, std::vector<double>> samples;
     FrameTimes ft;
     const Detection warm = detector.detect(gray, o.mode);  // also warms the buffers for this size
-    // The floor at the thresholds the mode edges its frames with.
-    const bool all = o.mode == DetectMode::All;
-    const double cannyLow = all ? o.detector.all.cannyLow : o.detector.edges.cannyLow;
-    const double cannyHigh = all ? o.detector.all.cannyHigh : o.detector.edges.cannyHigh;
     if (!warm.ellipses.empty()) ft.full = warm.ellipses[0].ellipse;
     if (i < truths.size()) ft.truth = truths[i];
     for (int r = 0; r < o.repetitions; ++r) {
