@@ -1,5 +1,8 @@
 add_library(dockring_app STATIC
   annotate_command.cpp
+  annotate_job.cpp
+  archive_inputs.cpp
+  archive_summary.cpp
   bench_command.cpp
   camera_file.cpp
   config_file.cpp
@@ -19,9 +22,12 @@ add_library(dockring_app STATIC
 )
 target_include_directories(dockring_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dockring_app PRIVATE
-  DOCKRING_RECORDINGS_DIR="${PROJECT_SOURCE_DIR}/recordings")
+  DOCKRING_RECORDINGS_DIR="${PROJECT_SOURCE_DIR}/recordings"
+  DOCKRING_VERSION="${PROJECT_VERSION}")
+# Archive fingerprints hash with libavutil's SHA-256.
+pkg_check_modules(APP_AVUTIL REQUIRED IMPORTED_TARGET libavutil)
 target_link_libraries(dockring_app PUBLIC dockring_bench dockring_capture dockring_detector dockring_eval dockring_pose dockring_synth dockring_ui opencv_videoio opencv_imgcodecs
-  nlohmann_json::nlohmann_json CLI11::CLI11)
+  nlohmann_json::nlohmann_json CLI11::CLI11 PkgConfig::APP_AVUTIL)
 
 add_executable(dockring main.cpp)
 target_link_libraries(dockring PRIVATE dockring_app)

@@ -234,6 +234,21 @@ int main(int argc, char** argv) {
   annotate->add_flag("--no-track", annotateArgs.noTrack, "Search the full frame every frame");
   annotate->add_flag("--no-progress{false}", annotateArgs.progressBar,
                      "No progress bar, plain lines only");
+  annotate->add_option("--jobs,-j", annotateArgs.jobs, "Files annotated at once (0: every core)")
+      ->capture_default_str();
+  annotate->add_flag("--resume", annotateArgs.resume,
+                     "Skip files an earlier run finished from the same input and settings");
+  annotate->add_option("--shard", annotateArgs.shard,
+                       "K/N: only task K's share of the sorted inputs (a cluster job's task)");
+
+  std::vector<std::string> mergeInputs;
+  std::string mergeOut = "annotate-summary.json";
+  auto* annotateMerge = app.add_subcommand(
+      "annotate-merge", "Merge the summaries of annotate --shard tasks into one (JSON and CSV)");
+  annotateMerge->add_option("summaries", mergeInputs, "annotate-summary-K-of-N.json files")
+      ->required();
+  annotateMerge->add_option("--out", mergeOut, "Merged summary (the CSV is written beside it)")
+      ->capture_default_str();
 
   bool headless = false;
   app.add_flag("--headless", headless,
@@ -246,6 +261,9 @@ int main(int argc, char** argv) {
 
   if (*annotate) {
     return dockring::runAnnotate(annotateArgs, &g_stopRequested, std::cout, std::cerr);
+  }
+  if (*annotateMerge) {
+    return dockring::runAnnotateMerge(mergeInputs, mergeOut, std::cout, std::cerr);
   }
 
   if (*run) {

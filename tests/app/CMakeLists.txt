@@ -1,5 +1,6 @@
 add_executable(app_tests
   ../catch_main.cpp
+  annotate_archive_test.cpp
   annotate_command_test.cpp
   camera_file_test.cpp
   config_file_test.cpp
