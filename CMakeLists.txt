@@ -38,6 +38,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBV4L IMPORTED_TARGET GLOBAL libv4l2 libv4lconvert)
 pkg_check_modules(ARAVIS IMPORTED_TARGET GLOBAL aravis-0.8)
 
+include(GNUInstallDirs)
+
 add_subdirectory(detector)
 add_subdirectory(pose)
 add_subdirectory(eval)
@@ -46,6 +48,25 @@ add_subdirectory(capture)
 add_subdirectory(bench)
 add_subdirectory(ui)
 add_subdirectory(app)
+
+# The default run finds its clip in share/dockring beside the installed bin/ (default_run.cpp).
+install(FILES recordings/approach.mp4 recordings/approach.truth.jsonl
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/dockring)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# `cpack -G DEB`: a .deb whose Depends dpkg-shlibdeps derives from the binary's libraries.
+set(CPACK_PACKAGE_NAME dockring)
+set(CPACK_PACKAGE_VENDOR "dockring developers")
+set(CPACK_PACKAGE_CONTACT "dockring developers <dockring@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "Real-time docking ring detection in camera images and mission video")
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_STRIP_FILES ON)
+include(CPack)
 
 if(DOCKRING_FUZZ)
   add_subdirectory(tests/fuzz)

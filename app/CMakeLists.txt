@@ -32,3 +32,5 @@ target_link_libraries(dockring_app PUBLIC dockring_bench dockring_capture dockri
 add_executable(dockring main.cpp)
 target_link_libraries(dockring PRIVATE dockring_app)
 set_target_properties(dockring PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+install(TARGETS dockring RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <ostream>
 #include <sstream>
+#include <vector>
 
 #include "app/run_command.h"
 
@@ -13,20 +14,27 @@ namespace dockring {
 namespace fs = std::filesystem;
 
 std::string bundledClip() {
-  const char* dir = std::getenv("DOCKRING_RECORDINGS");
-  return (fs::path(dir != nullptr ? dir : DOCKRING_RECORDINGS_DIR) / "approach.mp4").string();
+  std::vector<fs::path> folders;
+  if (const char* dir = std::getenv("DOCKRING_RECORDINGS")) folders.emplace_back(dir);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) folders.push_back(exe.parent_path().parent_path() / "share" / "dockring");
+  folders.emplace_back(DOCKRING_RECORDINGS_DIR);
+  for (const fs::path& folder : folders) {
+    if (fs::exists(folder / "approach.mp4", ec)) return (folder / "approach.mp4").string();
+  }
+  return "";
 }
 
-int runDefault(bool forceHeadless, const std::atomic<bool>* stop, std::ostream& out,
-               std::ostream& err) {
+int runDefault(bool forceHeadless, const std::string& outDir, const std::atomic<bool>* stop,
+               std::ostream& out, std::ostream& err) {
   RunArgs args;
-  std::error_code ec;
   const std::string clip = bundledClip();
-  // Without the clip (an installed binary), the live simulator stands in.
-  args.source = fs::exists(clip, ec) ? "file:" + clip : "synth:frames=180";
+  // Without the clip, the live simulator stands in.
+  args.source = !clip.empty() ? "file:" + clip : "synth:frames=180";
   const char* display = std::getenv("DISPLAY");
   const bool window = !forceHeadless && display != nullptr && *display != '\0';
-  const fs::path dir = fs::exists(clip, ec) ? fs::path(clip).parent_path() : fs::current_path();
+  const fs::path dir = outDir.empty() ? fs::path(".") : fs::path(outDir);
   const std::string mp4 = (dir / "approach.annotated.mp4").string();
   const std::string detections = (dir / "approach.detections.jsonl").string();
   args.sinks = {window ? "window" : "mp4:" + mp4};

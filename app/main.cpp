@@ -251,6 +251,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   bool headless = false;
+  std::string defaultOutDir;
+  app.add_option("--out-dir", defaultOutDir,
+                 "With no subcommand: folder for the annotated MP4 and detections (default: the "
+                 "working folder)");
   app.add_flag("--headless", headless,
                "With no subcommand: write the annotated MP4 even with a display");
   app.footer(
@@ -303,5 +307,5 @@ int main(int argc, char** argv) {
 
   if (*detect) return dockring::runDetect(detectArgs, std::cout, std::cerr);
   if (*demo) return runDemo(demoOut);
-  return dockring::runDefault(headless, &g_stopRequested, std::cout, std::cerr);
+  return dockring::runDefault(headless, defaultOutDir, &g_stopRequested, std::cout, std::cerr);
 }
