@@ -11,7 +11,8 @@ PACKAGES=(build-essential cmake pkg-config
   libopencv-dev libopencv-contrib-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev catch2
   libv4l-dev libaravis-dev libusb-1.0-0-dev aravis-tools-cli aravis-tools libglfw3-dev
-  ffmpeg xvfb xauth imagemagick xdotool)
+  ffmpeg xvfb xauth imagemagick xdotool
+  slurm-wlm munge)
 
 install_packages() {
   local missing=()
