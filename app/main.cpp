@@ -258,8 +258,9 @@ int main(int argc, char** argv) {
   app.add_flag("--headless", headless,
                "With no subcommand: write the annotated MP4 even with a display");
   app.footer(
-      "With no subcommand, dockring runs the bundled docking approach clip (recordings/) through "
-      "the detector, to a window when there is a display, else to an annotated MP4.");
+      "With no subcommand, dockring runs the bundled docking approach clip (share/dockring when "
+      "installed, recordings/ in the source tree) through the detector, to a window when there "
+      "is a display, else to an annotated MP4 in the working folder (or --out-dir).");
 
   CLI11_PARSE(app, argc, argv);
 
