@@ -37,6 +37,9 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBV4L IMPORTED_TARGET GLOBAL libv4l2 libv4lconvert)
 pkg_check_modules(ARAVIS IMPORTED_TARGET GLOBAL aravis-0.8)
+pkg_check_modules(GST IMPORTED_TARGET GLOBAL gstreamer-1.0 gstreamer-base-1.0 gstreamer-video-1.0)
+# Static layers are linked into the GStreamer plugin, a shared module.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 include(GNUInstallDirs)
 
@@ -48,6 +51,12 @@ add_subdirectory(capture)
 add_subdirectory(bench)
 add_subdirectory(ui)
 add_subdirectory(app)
+if(GST_FOUND)
+  add_subdirectory(gst)
+  message(STATUS "dockring: GStreamer plugin (dockringdetect)")
+else()
+  message(STATUS "dockring: GStreamer development files not found, no plugin")
+endif()
 
 # The default run finds its clip in share/dockring beside the installed bin/ (default_run.cpp).
 install(FILES recordings/approach.mp4 recordings/approach.truth.jsonl

@@ -232,7 +232,7 @@ TEST_CASE("a stopped annotate keeps its work under partial names only", "[annota
   CHECK(summary["files"][0]["result"] == "interrupted");
 }
 
-TEST_CASE("the shards of an archive cover every input once, in any input order",
+TEST_CASE("the shards of an archive cover every input once in any input order",
           "[annotate][archive]") {
   std::vector<std::string> inputs;
   for (int i = 0; i < 11; ++i)
@@ -258,7 +258,7 @@ TEST_CASE("the shards of an archive cover every input once, in any input order",
   }
 }
 
-TEST_CASE("the shards' summaries merge into the whole archive's, and a missing shard is said",
+TEST_CASE("the shards' summaries merge into the whole archive's and a missing shard is said",
           "[annotate][archive]") {
   const std::vector<std::string> videos = archiveVideos(4);
   const fs::path dir = kDir / "shards";

@@ -8,7 +8,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 prefix=$work/prefix
 cmake --install "$build" --prefix "$prefix" >/dev/null
-for f in bin/dockring share/dockring/approach.mp4 share/doc/dockring/README.md; do
+plugin=$(cd "$prefix" && find lib -path "*/gstreamer-1.0/libgstdockring.so" | head -n 1)
+for f in bin/dockring share/dockring/approach.mp4 share/doc/dockring/README.md "${plugin:-lib/.../gstreamer-1.0/libgstdockring.so}"; do
   [ -e "$prefix/$f" ] || { echo "FAIL: the install lacks $f"; exit 1; }
 done
 before=$(find "$prefix" -printf '%p %s %T@\n' | sort)
@@ -25,4 +26,8 @@ frames=$(ffprobe -v quiet -count_frames -select_streams v:0 -show_entries stream
   echo "FAIL: approach.detections.jsonl is not 180 lines"; exit 1; }
 after=$(find "$prefix" -printf '%p %s %T@\n' | sort)
 [ "$before" = "$after" ] || { echo "FAIL: the run wrote into the prefix"; diff <(echo "$before") <(echo "$after"); exit 1; }
+# The installed plugin loads from its folder.
+GST_PLUGIN_PATH=$(dirname "$prefix/$plugin") GST_REGISTRY=$work/registry.bin \
+  gst-inspect-1.0 dockringdetect >"$work/inspect.txt" 2>&1 || {
+  echo "FAIL: gst-inspect-1.0 does not load the installed plugin"; cat "$work/inspect.txt"; exit 1; }
 echo "installed into $prefix; the demo ran from $work/elsewhere: 180 frames out, prefix untouched"

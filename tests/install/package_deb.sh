@@ -11,11 +11,13 @@ deb=$(ls "$work"/dockring_*.deb)
 info=$(dpkg-deb --info "$deb")
 echo "$info"
 depends=$(echo "$info" | sed -n 's/^ Depends: //p')
-for lib in libopencv-core libopencv-videoio libavformat libavcodec libglfw3 libc6; do
+for lib in libopencv-core libopencv-videoio libavformat libavcodec libglfw3 libc6 libgstreamer1.0-0 \
+  libgstreamer-plugins-base1.0-0; do
   echo "$depends" | grep -q "$lib" || { echo "FAIL: Depends lacks $lib"; exit 1; }
 done
 contents=$(dpkg-deb --contents "$deb")
-for f in ./usr/bin/dockring ./usr/share/dockring/approach.mp4 ./usr/share/doc/dockring/README.md; do
+for f in ./usr/bin/dockring ./usr/share/dockring/approach.mp4 ./usr/share/doc/dockring/README.md \
+  "./usr/lib/$(gcc -print-multiarch)/gstreamer-1.0/libgstdockring.so"; do
   echo "$contents" | grep -q " $f\$" || { echo "FAIL: the package lacks $f"; exit 1; }
 done
 echo "built $(basename "$deb")"
