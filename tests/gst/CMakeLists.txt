@@ -15,3 +15,6 @@ catch_discover_tests(gst_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME gst_inspect_and_launch
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gst_launch_test.sh $<TARGET_FILE_DIR:gstdockring>
   ${PROJECT_SOURCE_DIR}/recordings/approach.mp4)
+
+set_tests_properties(gst_inspect_and_launch PROPERTIES
+  ENVIRONMENT "DOCKRING_GST_TOOL_ENV=${DOCKRING_GST_TOOL_ENV}")

@@ -23,6 +23,8 @@ void initGstreamer() {
   static const bool done = [] {
     setenv("GST_PLUGIN_PATH", DOCKRING_GST_PLUGIN_BUILD_DIR, 1);
     setenv("GST_REGISTRY", (dockring::test::scratchDir() / "registry.bin").c_str(), 1);
+    // Scanned in this process: the scanner helper is not built with our sanitizers.
+    setenv("GST_REGISTRY_FORK", "no", 1);
     gst_init(nullptr, nullptr);
     return true;
   }();

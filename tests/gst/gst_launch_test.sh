@@ -7,16 +7,16 @@ export GST_PLUGIN_PATH=$1
 clip=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-export GST_REGISTRY=$work/registry.bin
+export GST_REGISTRY=$work/registry.bin GST_REGISTRY_FORK=no
 fail() { echo "FAIL: $*"; exit 1; }
 
-inspect=$(gst-inspect-1.0 dockringdetect 2>&1) || fail "gst-inspect-1.0 dockringdetect: $inspect"
+inspect=$(env ${DOCKRING_GST_TOOL_ENV:-} gst-inspect-1.0 dockringdetect 2>&1) || fail "gst-inspect-1.0 dockringdetect: $inspect"
 for want in "Docking ring detection" "mode" "config" "track" "draw" "camera" "ring-radius" \
   "GRAY8" "I420"; do
   echo "$inspect" | grep -q -- "$want" || fail "gst-inspect-1.0 does not mention $want"
 done
 
-gst-launch-1.0 -m filesrc location="$clip" ! qtdemux ! avdec_h264 ! videoconvert ! \
+env ${DOCKRING_GST_TOOL_ENV:-} gst-launch-1.0 -m filesrc location="$clip" ! qtdemux ! avdec_h264 ! videoconvert ! \
   dockringdetect ! videoconvert ! x264enc ! mp4mux ! filesink location="$work/out.mp4" \
   >"$work/launch.log" 2>&1 || { tail -5 "$work/launch.log"; fail "the file pipeline"; }
 frames=$(ffprobe -v quiet -count_frames -select_streams v:0 -show_entries stream=nb_read_frames \
@@ -27,10 +27,10 @@ messages=$(grep -c 'element "dockringdetect0" (element): dockring, frame=' "$wor
 found=$(grep 'dockring, frame=' "$work/launch.log" | grep -c 'ellipses=(structure)< "ellipse')
 [ "$found" -ge 150 ] || fail "the ring in only $found of 180 frames"
 
-out=$(gst-launch-1.0 videotestsrc num-buffers=3 ! video/x-raw,format=RGB16 ! dockringdetect ! \
+out=$(env ${DOCKRING_GST_TOOL_ENV:-} gst-launch-1.0 videotestsrc num-buffers=3 ! video/x-raw,format=RGB16 ! dockringdetect ! \
   fakesink 2>&1) && fail "RGB16 caps were accepted"
 echo "$out" | grep -qi "not-negotiated\|not negotiated\|can.t handle caps" || fail "RGB16: $out"
-out=$(gst-launch-1.0 videotestsrc num-buffers=3 ! dockringdetect config=/no/such.json ! \
+out=$(env ${DOCKRING_GST_TOOL_ENV:-} gst-launch-1.0 videotestsrc num-buffers=3 ! dockringdetect config=/no/such.json ! \
   fakesink 2>&1) && fail "a missing config file was accepted"
 echo "$out" | grep -q "/no/such.json" || fail "the missing config's error: $out"
 echo "gst-inspect explains dockringdetect; 180 frames annotated through gst-launch ($found with the ring); bad caps and config refused"

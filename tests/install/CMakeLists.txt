@@ -6,3 +6,5 @@ add_test(NAME package_deb_names_its_dependencies
 # Both read the whole build; cpack also installs into its own staging folder.
 set_tests_properties(install_fresh_prefix_runs_the_demo package_deb_names_its_dependencies
   PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(install_fresh_prefix_runs_the_demo PROPERTIES
+  ENVIRONMENT "DOCKRING_GST_TOOL_ENV=${DOCKRING_GST_TOOL_ENV}")

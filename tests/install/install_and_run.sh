@@ -27,7 +27,7 @@ frames=$(ffprobe -v quiet -count_frames -select_streams v:0 -show_entries stream
 after=$(find "$prefix" -printf '%p %s %T@\n' | sort)
 [ "$before" = "$after" ] || { echo "FAIL: the run wrote into the prefix"; diff <(echo "$before") <(echo "$after"); exit 1; }
 # The installed plugin loads from its folder.
-GST_PLUGIN_PATH=$(dirname "$prefix/$plugin") GST_REGISTRY=$work/registry.bin \
-  gst-inspect-1.0 dockringdetect >"$work/inspect.txt" 2>&1 || {
+GST_PLUGIN_PATH=$(dirname "$prefix/$plugin") GST_REGISTRY=$work/registry.bin GST_REGISTRY_FORK=no \
+  env ${DOCKRING_GST_TOOL_ENV:-} gst-inspect-1.0 dockringdetect >"$work/inspect.txt" 2>&1 || {
   echo "FAIL: gst-inspect-1.0 does not load the installed plugin"; cat "$work/inspect.txt"; exit 1; }
 echo "installed into $prefix; the demo ran from $work/elsewhere: 180 frames out, prefix untouched"
