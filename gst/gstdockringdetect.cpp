@@ -17,6 +17,7 @@
 #include "app/pose_json.h"
 #include "detector/detector.h"
 #include "detector/tracking.h"
+#include "gst/i420_to_bgr.h"
 #include "gst/json_structure.h"
 #include "ui/overlay.h"
 
@@ -52,6 +53,7 @@ struct DetectState {
   std::unique_ptr<dockring::RingTracker> tracker;
   std::optional<dockring::PoseTrack> pose;
   cv::Mat gray, bgr;  // reused conversions
+  dockring::I420ToBgr i420;
   guint64 frames = 0;
 };
 
@@ -179,8 +181,10 @@ gboolean setInfo(GstVideoFilter* filter, GstCaps*, GstVideoInfo*, GstCaps*, GstV
   return TRUE;
 }
 
-// The frame's luma as an 8-bit image the detector reads, without a copy where one is not needed.
-cv::Mat grayView(GstVideoFrame* frame, DetectState* state) {
+// The image the detector reads, without a copy where one is not needed. I420 goes through the
+// conversion `dockring run`'s file reader makes, not its luma plane: the limited-range Y plane
+// gives other edges, and the element would not find what `run` finds on the same video.
+cv::Mat detectorView(GstVideoFrame* frame, DetectState* state) {
   const int w = GST_VIDEO_FRAME_WIDTH(frame), h = GST_VIDEO_FRAME_HEIGHT(frame);
   void* data = GST_VIDEO_FRAME_PLANE_DATA(frame, 0);
   const size_t stride = GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0);
@@ -190,8 +194,18 @@ cv::Mat grayView(GstVideoFrame* frame, DetectState* state) {
     case GST_VIDEO_FORMAT_BGRx:
       cv::cvtColor(cv::Mat(h, w, CV_8UC4, data, stride), state->gray, cv::COLOR_BGRA2GRAY);
       return state->gray;
+    case GST_VIDEO_FORMAT_I420: {
+      const unsigned char* planes[3];
+      int strides[3];
+      for (int i = 0; i < 3; ++i) {
+        planes[i] = static_cast<const unsigned char*>(GST_VIDEO_FRAME_PLANE_DATA(frame, i));
+        strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(frame, i);
+      }
+      state->i420.convert(planes, strides, w, h, &state->bgr);
+      return state->bgr;
+    }
     default:
-      return cv::Mat(h, w, CV_8UC1, data, stride);  // GRAY8, and I420's Y plane
+      return cv::Mat(h, w, CV_8UC1, data, stride);  // GRAY8
   }
 }
 
@@ -213,13 +227,7 @@ void drawOnFrame(GstVideoFrame* frame, const dockring::Detection& d, const dockr
   } else if (format == GST_VIDEO_FORMAT_GRAY8) {
     cv::cvtColor(plane(0, h, w, CV_8UC1), s->bgr, cv::COLOR_GRAY2BGR);
     canvas = s->bgr;
-  } else {  // I420: the planes gathered into OpenCV's layout
-    cv::Mat yuv(h + h / 2, w, CV_8UC1);
-    plane(0, h, w, CV_8UC1).copyTo(yuv.rowRange(0, h));
-    cv::Mat u = plane(1, h / 2, w / 2, CV_8UC1), v = plane(2, h / 2, w / 2, CV_8UC1);
-    u.copyTo(cv::Mat(h / 2, w / 2, CV_8UC1, yuv.ptr(h)));
-    v.copyTo(cv::Mat(h / 2, w / 2, CV_8UC1, yuv.ptr(h) + (h / 2) * (w / 2)));
-    cv::cvtColor(yuv, s->bgr, cv::COLOR_YUV2BGR_I420);
+  } else {  // I420: detectorView() left the frame in BGR
     canvas = s->bgr;
   }
   dockring::OverlayLayers layers;
@@ -279,7 +287,7 @@ GstFlowReturn transformFrameIp(GstVideoFilter* filter, GstVideoFrame* frame) {
   const GstClockTime pts = GST_BUFFER_PTS(buffer);
   const double seconds = GST_CLOCK_TIME_IS_VALID(pts) ? pts / 1e9 : s->frames / 30.0;
   try {
-    const cv::Mat image = grayView(frame, s);
+    const cv::Mat image = detectorView(frame, s);
     const dockring::Detection d =
         tracking ? s->tracker->track(image)
                  : s->detector->detect(

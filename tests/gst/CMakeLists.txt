@@ -7,8 +7,9 @@ target_link_libraries(gst_tests PRIVATE dockring_detector dockring_synth PkgConf
   PkgConfig::GST_APP Catch2::Catch2)
 target_include_directories(gst_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(gst_tests PRIVATE
-  DOCKRING_GST_PLUGIN_BUILD_DIR="$<TARGET_FILE_DIR:gstdockring>")
-add_dependencies(gst_tests gstdockring)
+  DOCKRING_GST_PLUGIN_BUILD_DIR="$<TARGET_FILE_DIR:gstdockring>"
+  DOCKRING_BINARY="$<TARGET_FILE:dockring>" DOCKRING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(gst_tests gstdockring dockring)
 catch_discover_tests(gst_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # gst-inspect-1.0 and gst-launch-1.0 themselves, with a registry in a temporary folder.

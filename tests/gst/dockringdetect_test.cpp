@@ -13,6 +13,7 @@
 
 #include "detector/tracking.h"
 #include "synth/synth_sequence.h"
+#include "tests/json_lines.h"
 #include "tests/scratch_dir.h"
 
 namespace {
@@ -60,31 +61,10 @@ const dockring::SynthSequence& sequence() {
   return s;
 }
 
-// Pushes the synth frames as BGR through `appsrc ! videoconvert ! FORMAT ! dockringdetect ARGS !
-// appsink` and collects what came out (the frames in FORMAT) and what the bus said. No converter
-// after the element: videoconvert drops region-of-interest metas.
-void runPipeline(const std::string& format, const std::string& args, PipelineRun* run) {
-  initGstreamer();
-  const std::string description =
-      "appsrc name=src format=time caps=video/x-raw,format=BGR,width=320,height=240,"
-      "framerate=30/1 ! videoconvert ! video/x-raw,format=" +
-      format + " ! dockringdetect name=detect " + args + " ! appsink name=sink sync=false";
-  GError* error = nullptr;
-  GstElement* pipeline = gst_parse_launch(description.c_str(), &error);
-  REQUIRE(error == nullptr);
-  GstElement* src = gst_bin_get_by_name(GST_BIN(pipeline), "src");
+// Collects what reaches the pipeline's appsink "sink" (the frames and their metas) and what the
+// bus says, until the end of the stream, an error or a minute; then stops the pipeline.
+void collect(GstElement* pipeline, PipelineRun* run) {
   GstElement* sink = gst_bin_get_by_name(GST_BIN(pipeline), "sink");
-  gst_element_set_state(pipeline, GST_STATE_PLAYING);
-  for (int i = 0; i < sequence().size(); ++i) {
-    const cv::Mat image = sequence().frame(i).image;
-    const size_t bytes = image.total() * image.elemSize();
-    GstBuffer* buffer = gst_buffer_new_allocate(nullptr, bytes, nullptr);
-    gst_buffer_fill(buffer, 0, image.data, bytes);
-    GST_BUFFER_PTS(buffer) = gst_util_uint64_scale(i, GST_SECOND, 30);
-    GST_BUFFER_DURATION(buffer) = gst_util_uint64_scale(1, GST_SECOND, 30);
-    gst_app_src_push_buffer(GST_APP_SRC(src), buffer);
-  }
-  gst_app_src_end_of_stream(GST_APP_SRC(src));
   GstBus* bus = gst_element_get_bus(pipeline);
   auto drainBus = [&] {
     while (GstMessage* m = gst_bus_pop(bus)) {
@@ -129,8 +109,50 @@ void runPipeline(const std::string& format, const std::string& args, PipelineRun
   drainBus();
   gst_object_unref(bus);
   gst_element_set_state(pipeline, GST_STATE_NULL);
-  gst_object_unref(src);
   gst_object_unref(sink);
+}
+
+// Pushes the synth frames as BGR through `appsrc ! videoconvert ! FORMAT ! dockringdetect ARGS !
+// appsink` and collects what came out (the frames in FORMAT) and what the bus said. No converter
+// after the element: videoconvert drops region-of-interest metas.
+void runPipeline(const std::string& format, const std::string& args, PipelineRun* run) {
+  initGstreamer();
+  const std::string description =
+      "appsrc name=src format=time caps=video/x-raw,format=BGR,width=320,height=240,"
+      "framerate=30/1 ! videoconvert ! video/x-raw,format=" +
+      format + " ! dockringdetect name=detect " + args + " ! appsink name=sink sync=false";
+  GError* error = nullptr;
+  GstElement* pipeline = gst_parse_launch(description.c_str(), &error);
+  REQUIRE(error == nullptr);
+  GstElement* src = gst_bin_get_by_name(GST_BIN(pipeline), "src");
+  gst_element_set_state(pipeline, GST_STATE_PLAYING);
+  for (int i = 0; i < sequence().size(); ++i) {
+    const cv::Mat image = sequence().frame(i).image;
+    const size_t bytes = image.total() * image.elemSize();
+    GstBuffer* buffer = gst_buffer_new_allocate(nullptr, bytes, nullptr);
+    gst_buffer_fill(buffer, 0, image.data, bytes);
+    GST_BUFFER_PTS(buffer) = gst_util_uint64_scale(i, GST_SECOND, 30);
+    GST_BUFFER_DURATION(buffer) = gst_util_uint64_scale(1, GST_SECOND, 30);
+    gst_app_src_push_buffer(GST_APP_SRC(src), buffer);
+  }
+  gst_app_src_end_of_stream(GST_APP_SRC(src));
+  collect(pipeline, run);
+  gst_object_unref(src);
+  gst_object_unref(pipeline);
+}
+
+// The issue's pipeline on a video file: `filesrc ! decodebin ! videoconvert ! dockringdetect
+// draw=false ! appsink`, the caps left to negotiation.
+void runFilePipeline(const std::string& path, PipelineRun* run) {
+  initGstreamer();
+  const std::string description = "filesrc location=\"" + path +
+                                  "\" ! decodebin ! videoconvert ! dockringdetect draw=false ! "
+                                  "appsink name=sink sync=false";
+  GError* error = nullptr;
+  GstElement* pipeline = gst_parse_launch(description.c_str(), &error);
+  REQUIRE(error == nullptr);
+  gst_element_set_state(pipeline, GST_STATE_PLAYING);
+  collect(pipeline, run);
   gst_object_unref(pipeline);
 }
 
@@ -231,4 +253,33 @@ TEST_CASE("dockringdetect refuses a bad config file with an error naming it", "[
   PipelineRun missing;
   runPipeline("BGR", "config=/no/such/config.json", &missing);
   CHECK(missing.error.find("/no/such/config.json") != std::string::npos);
+}
+
+TEST_CASE("dockringdetect on a video file finds what dockring run finds on it", "[gst]") {
+  const std::string clip = DOCKRING_SOURCE_DIR "/recordings/approach.mp4";
+  const auto detections = dockring::test::scratchDir() / "run_on_clip.jsonl";
+  const std::string command = std::string(DOCKRING_BINARY) + " run --source file:" + clip +
+                              " --sink none --detections " + detections.string() +
+                              " > /dev/null 2>&1";
+  REQUIRE(std::system(command.c_str()) == 0);
+  const auto lines = dockring::test::readJsonLines(detections);
+  PipelineRun run;
+  runFilePipeline(clip, &run);
+  REQUIRE(run.error.empty());
+  REQUIRE(lines.size() == 180);
+  REQUIRE(run.frames.size() == lines.size());
+  REQUIRE(run.messages.size() == lines.size());
+  int withRing = 0;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    INFO("frame " << i);
+    const auto& want = lines[i]["ellipses"];
+    REQUIRE(run.frames[i].ellipses.size() == want.size());
+    for (size_t k = 0; k < want.size(); ++k) {
+      const GstStructure* got = run.frames[i].ellipses[k];
+      for (const char* name : {"x", "y", "a", "b", "angle"})
+        CHECK(field(got, name) == Approx(want[k][name].get<double>()).margin(0.01));
+    }
+    withRing += !want.empty();
+  }
+  CHECK(withRing >= 150);
 }
