@@ -13,7 +13,8 @@ PACKAGES=(build-essential cmake pkg-config
   libv4l-dev libaravis-dev libusb-1.0-0-dev aravis-tools-cli aravis-tools libglfw3-dev
   ffmpeg xvfb xauth imagemagick xdotool
   slurm-wlm munge
-  libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev gstreamer1.0-tools gstreamer1.0-plugins-base
+  libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev libgstrtspserver-1.0-dev
+  gstreamer1.0-tools gstreamer1.0-plugins-base
   gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly gstreamer1.0-libav)
 
 install_packages() {

@@ -48,7 +48,10 @@ void addRunOptions(CLI::App* run, dockring::RunArgs* a) {
                   "synth:[seed=S,frames=N,negatives=K,loop]")
       ->capture_default_str();
   run->add_option("--detections", a->detections, "Write one JSON line per processed frame here");
-  run->add_option("--sink", a->sinks, "window | mp4:PATH | png:DIR | none (repeatable)");
+  run->add_option("--sink", a->sinks,
+                  "window | mp4:PATH | png:DIR | rtsp://[HOST][:PORT]/PATH | none (repeatable)");
+  run->add_option("--rtsp-auth", a->rtspAuth,
+                  "File of one line USER:PASSWORD (mode 600) that rtsp:// clients must give");
   run->add_option("--frames", a->frames, "Stop after this many processed frames")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--duration", a->duration, "Stop after this many seconds")

@@ -7,9 +7,40 @@
 
 #include "app/detect_command.h"
 #include "ui/mp4_sink.h"
+#ifdef DOCKRING_HAVE_RTSP
+#include "ui/rtsp_sink.h"
+#endif
 #include "ui/window_sink.h"
 
 namespace dockring {
+
+namespace {
+
+// The rtsp:// sink, serving from now on; null with `error` when it cannot (no credentials, a
+// port in use, a build without gst-rtsp-server).
+std::unique_ptr<FrameSink> openRtspSink(const std::string& spec, const RenderOptions& options,
+                                        std::string* error) {
+#ifdef DOCKRING_HAVE_RTSP
+  if (options.rtspAuthFile.empty()) {
+    *error = spec + ": needs --rtsp-auth FILE (one line USER:PASSWORD): no stream without a login";
+    return nullptr;
+  }
+  RtspCredentials credentials;
+  if (!readRtspCredentials(options.rtspAuthFile, &credentials, error)) return nullptr;
+  std::unique_ptr<RtspSink> sink = RtspSink::open(spec, options.fps, credentials, error);
+  if (sink) {
+    std::fprintf(stderr, "%s: serving H.264 to clients that log in as %s\n",
+                 sink->describe().c_str(), credentials.user.c_str());
+  }
+  return sink;
+#else
+  (void)options;
+  *error = spec + ": this build has no RTSP sink (gst-rtsp-server was not found)";
+  return nullptr;
+#endif
+}
+
+}  // namespace
 
 std::unique_ptr<RenderSession> RenderSession::open(const RenderOptions& options,
                                                    std::string* error) {
@@ -36,6 +67,12 @@ std::unique_ptr<RenderSession> RenderSession::open(const RenderOptions& options,
       *error = "window: this build has no window sink (GLFW was not found)";
       return nullptr;
 #endif
+    }
+    if (spec.rfind("rtsp://", 0) == 0) {
+      std::unique_ptr<FrameSink> rtsp = openRtspSink(spec, options, error);
+      if (!rtsp) return nullptr;
+      session->sinks_.push_back(std::move(rtsp));
+      continue;
     }
     std::unique_ptr<FrameSink> sink = makeFileSink(spec, options.fps, error);
     if (!sink) return nullptr;
@@ -192,7 +229,15 @@ bool RenderSession::close() {
 
 std::vector<std::string> RenderSession::outputs() const {
   std::vector<std::string> out;
-  for (const auto& sink : sinks_) out.push_back(sink->describe());
+  for (const auto& sink : sinks_) {
+#ifdef DOCKRING_HAVE_RTSP
+    if (const auto* rtsp = dynamic_cast<const RtspSink*>(sink.get())) {
+      out.push_back(rtsp->summary());
+      continue;
+    }
+#endif
+    out.push_back(sink->describe());
+  }
   if (window_) out.push_back("window");
   return out;
 }

@@ -16,7 +16,8 @@ namespace dockring {
 class WindowSink;
 
 struct RenderOptions {
-  std::vector<std::string> sinks;  // window, mp4:PATH, png:DIR, none
+  std::vector<std::string> sinks;  // window, mp4:PATH, png:DIR, rtsp://HOST:PORT/PATH, none
+  std::string rtspAuthFile;        // USER:PASSWORD that rtsp:// sinks require of clients
   double fps = 30;                 // the rate MP4s play at and the window is paced to
   bool paceWindow = true;          // wait out each frame period in the window (files at speed)
   OverlayLayers layers;            // what is drawn at the start

@@ -113,6 +113,7 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
   }
   RenderOptions render;
   render.sinks = args.sinks;
+  render.rtspAuthFile = args.rtspAuth;
   render.layers.allArcs = args.allArcs;
   render.layers.hud = !args.noHud;
   render.overlay = !args.noOverlay;

@@ -21,7 +21,8 @@ struct RunArgs {
   std::vector<std::string> controls;  // "name=value" V4L2 controls
   std::string size;                   // "WxH", empty = the source's default
   std::string detections;             // JSON lines file, one per processed frame
-  std::vector<std::string> sinks;     // window, mp4:PATH, png:DIR, none
+  std::vector<std::string> sinks;     // window, mp4:PATH, png:DIR, rtsp://HOST:PORT/PATH, none
+  std::string rtspAuth;               // the file of USER:PASSWORD rtsp:// sinks require
   int64_t frames = 0;                 // bound on processed frames, 0 = none
   double duration = 0;                // bound in seconds, 0 = none
   double reconnect = 0;               // live sources: reopen a lost camera for this long, 0 = off
