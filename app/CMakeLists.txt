@@ -15,6 +15,7 @@ add_library(dockring_app STATIC
   pipeline.cpp
   pose_json.cpp
   render_session.cpp
+  detections_datagrams.cpp
   run_command.cpp
   hard_synth_command.cpp
   synth_command.cpp

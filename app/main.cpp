@@ -47,7 +47,9 @@ void addRunOptions(CLI::App* run, dockring::RunArgs* a) {
                   "v4l2:/dev/videoN | aravis:ID | file:PATH | images:DIR|GLOB | "
                   "synth:[seed=S,frames=N,negatives=K,loop]")
       ->capture_default_str();
-  run->add_option("--detections", a->detections, "Write one JSON line per processed frame here");
+  run->add_option("--detections", a->detectionsTo,
+                  "One JSON line per processed frame to this file, and/or to udp://HOST:PORT"
+                  "[?max_bytes=N] (a datagram a line); repeatable");
   run->add_option("--sink", a->sinks,
                   "window | mp4:PATH | png:DIR | rtsp://[HOST][:PORT]/PATH | none (repeatable)");
   run->add_option("--rtsp-auth", a->rtspAuth,

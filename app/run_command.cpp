@@ -13,6 +13,7 @@
 #include "app/camera_file.h"
 #include "app/config_file.h"
 #include "app/detection_json.h"
+#include "app/detections_datagrams.h"
 #include "app/pose_json.h"
 #include "app/synth_command.h"
 #include "capture/reconnecting_source.h"
@@ -106,9 +107,25 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
     return 2;
   }
   // Outputs are opened before the source, so a bad path costs no capture.
+  std::string detectionsFile = args.detections;
+  std::vector<std::unique_ptr<DetectionsDatagrams>> datagrams;
+  for (const std::string& target : args.detectionsTo) {
+    if (target.rfind("udp://", 0) == 0) {
+      datagrams.push_back(DetectionsDatagrams::open(target, &error));
+      if (!datagrams.back()) {
+        err << "dockring run: --detections " << error << "\n";
+        return 2;
+      }
+    } else if (detectionsFile.empty()) {
+      detectionsFile = target;
+    } else {
+      err << "dockring run: --detections " << target << ": one file at most (and any udp://)\n";
+      return 2;
+    }
+  }
   std::string reason;
-  if (!args.detections.empty() && !outputPathWritable(args.detections, &reason)) {
-    err << "dockring run: cannot write " << args.detections << " (" << reason << ")\n";
+  if (!detectionsFile.empty() && !outputPathWritable(detectionsFile, &reason)) {
+    err << "dockring run: cannot write " << detectionsFile << " (" << reason << ")\n";
     return 2;
   }
   RenderOptions render;
@@ -155,10 +172,10 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
   }
   pipeline.keepArcs = session->wantsArcs();
   std::ofstream detections;
-  if (!args.detections.empty()) {
-    detections.open(args.detections, std::ios::out | std::ios::trunc);
+  if (!detectionsFile.empty()) {
+    detections.open(detectionsFile, std::ios::out | std::ios::trunc);
     if (!detections) {
-      err << "dockring run: cannot write " << args.detections << " (" << std::strerror(errno)
+      err << "dockring run: cannot write " << detectionsFile << " (" << std::strerror(errno)
           << ")\n";
       return 2;
     }
@@ -174,9 +191,16 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
       *source, pipeline,
       [&](const FrameResult& r) {
         if (r.poseScaled) err << "note: --camera: intrinsics scaled to the frames' size\n";
+        const nlohmann::ordered_json json = runResultToJson(r, start);
+        for (auto& sender : datagrams) {
+          if (const std::string note = sender->send(json); !note.empty()) {
+            std::lock_guard<std::mutex> lock(errMutex);
+            err << note << "\n";
+          }
+        }
         if (detections.is_open()) {
           // Flushed per line: a crash or a kill later still leaves whole lines.
-          detections << runResultToJson(r, start).dump() << "\n" << std::flush;
+          detections << json.dump() << "\n" << std::flush;
           if (!detections) {
             writeError = errno;
             writeFailed = true;
@@ -216,6 +240,7 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
   o.meanMs = summary.framesProcessed > 0 ? totalMs / summary.framesProcessed : 0;
   for (const std::string& note : session->notes()) err << note << "\n";
   for (const std::string& output : session->outputs()) out << "output: " << output << "\n";
+  for (const auto& sender : datagrams) out << "output: " << sender->summary() << "\n";
   if (const std::string stats = source->statistics(); !stats.empty()) {
     out << args.source << ": " << stats << "\n";
   }
@@ -223,8 +248,8 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
     // A full disk can take half a line: cut back to the last whole one.
     detections.close();
     std::error_code ec;
-    std::filesystem::resize_file(args.detections, wholeBytes, ec);
-    o.error = "writing " + args.detections + " failed (" + std::strerror(writeError) + ")";
+    std::filesystem::resize_file(detectionsFile, wholeBytes, ec);
+    o.error = "writing " + detectionsFile + " failed (" + std::strerror(writeError) + ")";
     err << "dockring run: " << o.error << "; the lines before it are whole\n";
     return 1;
   }

@@ -18,25 +18,26 @@ namespace dockring {
 struct RunArgs {
   std::string source = "synth:";  // the source URI
   SourceOptions sourceOptions;
-  std::vector<std::string> controls;  // "name=value" V4L2 controls
-  std::string size;                   // "WxH", empty = the source's default
-  std::string detections;             // JSON lines file, one per processed frame
-  std::vector<std::string> sinks;     // window, mp4:PATH, png:DIR, rtsp://HOST:PORT/PATH, none
-  std::string rtspAuth;               // the file of USER:PASSWORD rtsp:// sinks require
-  int64_t frames = 0;                 // bound on processed frames, 0 = none
-  double duration = 0;                // bound in seconds, 0 = none
-  double reconnect = 0;               // live sources: reopen a lost camera for this long, 0 = off
-  bool all = false;                   // every ellipse instead of the ring
-  bool noTrack = false;               // full-frame search on every frame
-  std::string config;                 // JSON file of detector options
-  std::string camera;                 // calibration file: each ellipse gains its pose
-  double ringRadius = 0;              // the ring's inner radius, metres (with camera)
-  bool quiet = false;                 // no stats line each second
-  bool noOverlay = false;             // sinks get the bare frames
-  bool allArcs = false;               // draw every arc, not only the ring's
-  bool noHud = false;                 // no text lines
-  std::string snapshotDir = ".";      // window key 's' writes here
-  std::string recordDir = ".";        // window key 'r' records here
+  std::vector<std::string> controls;      // "name=value" V4L2 controls
+  std::string size;                       // "WxH", empty = the source's default
+  std::string detections;                 // JSON lines file, one per processed frame
+  std::vector<std::string> detectionsTo;  // --detections: a file and/or udp://HOST:PORT
+  std::vector<std::string> sinks;         // window, mp4:PATH, png:DIR, rtsp://HOST:PORT/PATH, none
+  std::string rtspAuth;                   // the file of USER:PASSWORD rtsp:// sinks require
+  int64_t frames = 0;                     // bound on processed frames, 0 = none
+  double duration = 0;                    // bound in seconds, 0 = none
+  double reconnect = 0;           // live sources: reopen a lost camera for this long, 0 = off
+  bool all = false;               // every ellipse instead of the ring
+  bool noTrack = false;           // full-frame search on every frame
+  std::string config;             // JSON file of detector options
+  std::string camera;             // calibration file: each ellipse gains its pose
+  double ringRadius = 0;          // the ring's inner radius, metres (with camera)
+  bool quiet = false;             // no stats line each second
+  bool noOverlay = false;         // sinks get the bare frames
+  bool allArcs = false;           // draw every arc, not only the ring's
+  bool noHud = false;             // no text lines
+  std::string snapshotDir = ".";  // window key 's' writes here
+  std::string recordDir = ".";    // window key 'r' records here
   // Called after each processed frame with the count so far and the source's frame count
   // (-1 when unknown), for annotate's progress bar.
   std::function<void(int64_t done, int64_t total)> onProgress;

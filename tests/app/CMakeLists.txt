@@ -10,6 +10,7 @@ add_executable(app_tests
   pipeline_test.cpp
   render_session_test.cpp
   run_command_test.cpp
+  detections_datagrams_test.cpp
   synth_command_test.cpp
   yardstick_command_test.cpp
 )

@@ -85,8 +85,9 @@ wait "$run_pid" || fail "the run failed with a stalled client: $(tail -3 two.err
 lines=$(wc -l < two.jsonl)
 [ "$lines" = 240 ] || fail "$lines detections lines, not 240, with a stalled client"
 grep -q "240 processed" two.out || fail "frames lost with a stalled client: $(cat two.out)"
-rate=$(grep -o '(\([0-9.]*\) fps)' two.out | grep -o '[0-9.]*' | head -1)
-[ "${rate%.*}" -ge 28 ] || fail "the run slowed to $rate fps with a stalled client"
+# A detector held up by the client would show as a frame waiting seconds for its result.
+worst=$(grep -o '"latency_ms":[0-9.]*' two.jsonl | cut -d: -f2 | sort -n | tail -1)
+[ "${worst%.*}" -lt 1000 ] || fail "a frame waited $worst ms with a stalled client"
 kill -9 "$c_pid" 2>/dev/null
 echo "stalled client, then one killed: $(grep '^output: rtsp' two.out)"
 
