@@ -13,6 +13,8 @@ export GST_REGISTRY=$work/registry.bin GST_REGISTRY_FORK=no
 fail() { echo "FAIL: $*"; exit 1; }
 cd "$work" || exit 1
 printf 'operator:s3cret\n' > login && chmod 600 login
+# The registry scanned once up front, not while a client should be connecting.
+env ${DOCKRING_GST_TOOL_ENV:-} gst-inspect-1.0 rtspsrc > /dev/null 2>&1 || fail "no rtspsrc"
 
 # Starts a run of $1 frames serving rtsp://127.0.0.1:0/ring in the background; sets url and run_pid.
 start_run() {
