@@ -68,17 +68,6 @@ class ResultQueue {
   bool closed_ = false;
 };
 
-// Copies the arcs, shifted from the search window into frame coordinates.
-void copyArcs(const ArcSet& from, cv::Point offset, ArcSet* to) {
-  to->points = from.points;
-  to->arcs = from.arcs;
-  if (offset == cv::Point()) return;
-  for (cv::Point& p : to->points) p += offset;
-  for (Arc& a : to->arcs) {
-    a.minX += offset.x, a.maxX += offset.x, a.minY += offset.y, a.maxY += offset.y;
-  }
-}
-
 // The poses of r's ellipses; false with `error` when the camera does not fit the frame. Only a
 // tracked ring keeps continuity (and a closing speed) from frame to frame.
 bool addPoses(PoseTrack* pose, bool tracking, FrameResult* r, std::string* error) {
@@ -161,8 +150,8 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
         break;
       }
       if (options.keepArcs) {
-        copyArcs(tracking ? tracker.arcs() : detector.arcs(),
-                 tracking ? tracker.arcsOffset() : cv::Point(), &r.arcs);
+        copyArcsShifted(tracking ? tracker.arcs() : detector.arcs(),
+                        tracking ? tracker.arcsOffset() : cv::Point(), &r.arcs);
       }
       r.done = Clock::now();
       r.latencyMs = std::chrono::duration<double, std::milli>(r.done - r.frame.received).count();

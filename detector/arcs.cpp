@@ -299,4 +299,16 @@ void extractArcs(const EdgeMap& edges, const ArcOptions& options, ArcSet* out) {
   }
 }
 
+void copyArcsShifted(const ArcSet& from, cv::Point offset, ArcSet* to) {
+  to->points = from.points;
+  to->arcs = from.arcs;
+  if (offset == cv::Point()) return;
+  const Eigen::Vector2d shift(offset.x, offset.y);
+  for (cv::Point& p : to->points) p += offset;
+  for (Arc& a : to->arcs) {
+    a.minX += offset.x, a.maxX += offset.x, a.minY += offset.y, a.maxY += offset.y;
+    a.left += shift, a.right += shift, a.mid += shift;
+  }
+}
+
 }  // namespace dockring

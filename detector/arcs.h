@@ -98,4 +98,8 @@ void classifyArc(int gradQuadrant, double sagittaSign, ArcQuadrant* quadrant, Po
 // Links the edge points of `edges` into classified arcs.
 void extractArcs(const EdgeMap& edges, const ArcOptions& options, ArcSet* out);
 
+// The points and arcs of `from` (not its scratch) into *to, moved by `offset`: a window's arcs
+// in full-frame coordinates, for drawing and output.
+void copyArcsShifted(const ArcSet& from, cv::Point offset, ArcSet* to);
+
 }  // namespace dockring

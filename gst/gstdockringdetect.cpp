@@ -321,9 +321,8 @@ GstFlowReturn transformFrameIp(GstVideoFilter* filter, GstVideoFrame* frame) {
     gst_element_post_message(GST_ELEMENT(self), gst_message_new_element(GST_OBJECT(self), message));
     if (draw && !d.ellipses.empty()) {
       const dockring::ArcSet& arcs = tracking ? s->tracker->arcs() : s->detector->arcs();
-      dockring::ArcSet shifted = arcs;
-      const cv::Point offset = tracking ? s->tracker->arcsOffset() : cv::Point();
-      for (cv::Point& p : shifted.points) p += offset;
+      dockring::ArcSet shifted;
+      dockring::copyArcsShifted(arcs, tracking ? s->tracker->arcsOffset() : cv::Point(), &shifted);
       drawOnFrame(frame, d, shifted, poses, s);
     }
   } catch (const std::exception& e) {

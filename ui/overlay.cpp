@@ -32,8 +32,32 @@ void drawArc(const ArcSet& arcs, int id, cv::Mat* frame) {
   }
 }
 
+int ellipseThickness(const cv::Mat& frame) {
+  return std::max(1, std::min(frame.cols, frame.rows) / 400);
+}
+
+// The arc's points moved `gap` pixels outward from the ellipse's centre and drawn `width`
+// pixels wide: the arcs the ellipse was fitted to lie on it, and drawn in place the fit covers
+// them (on a tracked frame wholly, the points found along the normals being on the fit).
+void drawArcBeside(const ArcSet& arcs, int id, const Ellipse& e, double gap, int width,
+                   cv::Mat* frame) {
+  const Arc& arc = arcs.arcs[id];
+  const cv::Scalar colour = quadrantColour(arc.quadrant);
+  const cv::Rect inside(0, 0, frame->cols, frame->rows);
+  for (int i = arc.begin; i < arc.end; ++i) {
+    const cv::Point2d p(arcs.points[i].x, arcs.points[i].y);
+    const cv::Point2d away = p - cv::Point2d(e.x, e.y);
+    const double length = std::hypot(away.x, away.y);
+    if (length < 1e-9) continue;
+    const cv::Point2d q = p + away * (gap / length);
+    const cv::Rect dot(static_cast<int>(std::lround(q.x)) - width / 2,
+                       static_cast<int>(std::lround(q.y)) - width / 2, width, width);
+    (*frame)(dot & inside).setTo(colour);
+  }
+}
+
 void drawEllipse(const Ellipse& e, cv::Mat* frame) {
-  const int thickness = std::max(1, std::min(frame->cols, frame->rows) / 400);
+  const int thickness = ellipseThickness(*frame);
   const cv::Scalar green(0, 255, 0);
   const cv::RotatedRect box(cv::Point2f(e.x, e.y), cv::Size2f(2 * e.a, 2 * e.b),
                             e.angleRad * 180.0 / M_PI);
@@ -54,15 +78,17 @@ void drawOverlay(const Detection& detection, const ArcSet& arcs, const OverlayLa
   if (layers.allArcs) {
     for (int i = 0; i < static_cast<int>(arcs.arcs.size()); ++i) drawArc(arcs, i, frame);
   }
+  // Beside the fit, clear of its line: a pixel of gap outside its half-thickness.
+  const int width = std::max(2, ellipseThickness(*frame));
+  const double gap = ellipseThickness(*frame) / 2.0 + 1.5 + width / 2.0;
   for (const auto& d : detection.ellipses) {
-    if (layers.chosenArcs && !layers.allArcs) {
-      for (int k = 0; k < d.arcCount; ++k) {
-        if (d.arcs[k] >= 0 && d.arcs[k] < static_cast<int>(arcs.arcs.size())) {
-          drawArc(arcs, d.arcs[k], frame);
-        }
+    if (layers.ellipse) drawEllipse(d.ellipse, frame);
+    if (!layers.chosenArcs || layers.allArcs) continue;
+    for (int k = 0; k < d.arcCount; ++k) {
+      if (d.arcs[k] >= 0 && d.arcs[k] < static_cast<int>(arcs.arcs.size())) {
+        drawArcBeside(arcs, d.arcs[k], d.ellipse, layers.ellipse ? gap : 0.0, width, frame);
       }
     }
-    if (layers.ellipse) drawEllipse(d.ellipse, frame);
   }
   if (layers.hud) {
     const double scale = std::max(0.4, frame->rows / 900.0);

@@ -13,7 +13,7 @@ namespace dockring {
 
 struct OverlayLayers {
   bool ellipse = true;     // fitted ellipse (green) with centre and axes
-  bool chosenArcs = true;  // the arcs the ellipse was grouped from
+  bool chosenArcs = true;  // the arcs the ellipse was grouped from, drawn just outside it
   bool allArcs = false;    // every arc of the frame
   bool hud = true;         // the text lines
 };

@@ -115,3 +115,28 @@ TEST_CASE("ArcOptions::Check names the bad field") {
   o.minLength = 1;
   CHECK(o.Check().find("arcs.min_length") != std::string::npos);
 }
+
+TEST_CASE("copyArcsShifted moves every point, box and end of the arcs by the offset") {
+  dockring::ArcSet from;
+  from.points = {{1, 2}, {3, 4}, {5, 6}};
+  dockring::Arc arc;
+  arc.begin = 0;
+  arc.end = 3;
+  arc.minX = 1, arc.maxX = 5, arc.minY = 2, arc.maxY = 6;
+  arc.left = {1, 2}, arc.right = {5, 6}, arc.mid = {3, 4};
+  arc.normalLeft = arc.normalRight = Eigen::Vector2d::Zero();
+  from.arcs = {arc};
+  dockring::ArcSet to;
+  dockring::copyArcsShifted(from, {10, -1}, &to);
+  REQUIRE(to.points.size() == 3);
+  CHECK(to.points[1] == cv::Point(13, 3));
+  REQUIRE(to.arcs.size() == 1);
+  CHECK(to.arcs[0].minX == 11);
+  CHECK(to.arcs[0].maxY == 5);
+  CHECK(to.arcs[0].left.x() == 11);
+  CHECK(to.arcs[0].mid.y() == 3);
+  CHECK(to.arcs[0].size() == 3);
+  dockring::copyArcsShifted(from, {}, &to);
+  CHECK(to.points == from.points);
+  CHECK(to.arcs[0].right == from.arcs[0].right);
+}
