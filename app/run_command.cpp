@@ -191,7 +191,10 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
       *source, pipeline,
       [&](const FrameResult& r) {
         if (r.poseScaled) err << "note: --camera: intrinsics scaled to the frames' size\n";
-        const nlohmann::ordered_json json = runResultToJson(r, start);
+        // Built only when something takes it: a run without outputs pays nothing per frame.
+        const nlohmann::ordered_json json = detections.is_open() || !datagrams.empty()
+                                                ? runResultToJson(r, start)
+                                                : nlohmann::ordered_json();
         for (auto& sender : datagrams) {
           if (const std::string note = sender->send(json); !note.empty()) {
             std::lock_guard<std::mutex> lock(errMutex);
