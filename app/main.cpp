@@ -51,7 +51,8 @@ void addRunOptions(CLI::App* run, dockring::RunArgs* a) {
                   "One JSON line per processed frame to this file, and/or to udp://HOST:PORT"
                   "[?max_bytes=N] (a datagram a line); repeatable");
   run->add_option("--sink", a->sinks,
-                  "window | mp4:PATH | png:DIR | rtsp://[HOST][:PORT]/PATH | none (repeatable)");
+                  "window | mp4:PATH | mkv:PATH (lossless) | png:DIR | rtsp://[HOST][:PORT]/PATH "
+                  "| none; raw: before one gives it the frames as captured (repeatable)");
   run->add_option("--rtsp-auth", a->rtspAuth,
                   "File of one line USER:PASSWORD (mode 600) that rtsp:// clients must give");
   run->add_option("--frames", a->frames, "Stop after this many processed frames")

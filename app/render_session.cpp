@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/detect_command.h"
-#include "ui/mp4_sink.h"
+#include "ui/video_file_sink.h"
 #ifdef DOCKRING_HAVE_RTSP
 #include "ui/rtsp_sink.h"
 #endif
@@ -48,7 +48,14 @@ std::unique_ptr<RenderSession> RenderSession::open(const RenderOptions& options,
   session->options_ = options;
   session->headless_.layers = options.layers;
   session->headless_.overlay = options.overlay;
-  for (const std::string& spec : options.sinks) {
+  for (const std::string& sinkSpec : options.sinks) {
+    // "raw:" in front: this sink gets the frames as captured, whatever the overlay.
+    const bool raw = sinkSpec.rfind("raw:", 0) == 0;
+    const std::string spec = raw ? sinkSpec.substr(4) : sinkSpec;
+    if (raw && (spec == "window" || spec == "none")) {
+      *error = sinkSpec + ": raw: goes before mp4:, mkv:, png: or rtsp://";
+      return nullptr;
+    }
     if (spec == "window") {
 #ifdef DOCKRING_HAVE_WINDOW
       std::string why;
@@ -72,11 +79,15 @@ std::unique_ptr<RenderSession> RenderSession::open(const RenderOptions& options,
       std::unique_ptr<FrameSink> rtsp = openRtspSink(spec, options, error);
       if (!rtsp) return nullptr;
       session->sinks_.push_back(std::move(rtsp));
+      session->rawSinks_.push_back(raw);
       continue;
     }
     std::unique_ptr<FrameSink> sink = makeFileSink(spec, options.fps, error);
     if (!sink) return nullptr;
-    if (spec != "none") session->sinks_.push_back(std::move(sink));
+    if (spec != "none") {
+      session->sinks_.push_back(std::move(sink));
+      session->rawSinks_.push_back(raw);
+    }
   }
   return session;
 }
@@ -154,9 +165,9 @@ bool RenderSession::present(const FrameResult& r) {
   ++framesShown_;
   DisplayControls& controls = window_ ? window_->controls() : headless_;
   annotate(r, effectiveLayers(controls));
-  for (auto& sink : sinks_) {
-    if (!sink->write(annotated_)) {
-      error_ = sink->describe() + ": " + sink->error();
+  for (size_t i = 0; i < sinks_.size(); ++i) {
+    if (!sinks_[i]->write(rawSinks_[i] ? r.frame.image : annotated_)) {
+      error_ = sinks_[i]->describe() + ": " + sinks_[i]->error();
       return false;
     }
   }
@@ -211,7 +222,7 @@ bool RenderSession::handleRequests(const FrameResult& r) {
                     static_cast<long long>(r.index));
       std::string why;
       recording_ =
-          Mp4Sink::open((fs::path(options_.recordDir) / name).string(), options_.fps, &why);
+          VideoFileSink::open((fs::path(options_.recordDir) / name).string(), options_.fps, &why);
       std::fprintf(stderr, "%s%s\n", recording_ ? "recording: " : "cannot record: ",
                    recording_ ? recording_->describe().c_str() : why.c_str());
     }
@@ -229,14 +240,15 @@ bool RenderSession::close() {
 
 std::vector<std::string> RenderSession::outputs() const {
   std::vector<std::string> out;
-  for (const auto& sink : sinks_) {
+  for (size_t i = 0; i < sinks_.size(); ++i) {
+    const std::string raw = rawSinks_[i] ? "raw:" : "";
 #ifdef DOCKRING_HAVE_RTSP
-    if (const auto* rtsp = dynamic_cast<const RtspSink*>(sink.get())) {
-      out.push_back(rtsp->summary());
+    if (const auto* rtsp = dynamic_cast<const RtspSink*>(sinks_[i].get())) {
+      out.push_back(raw + rtsp->summary());
       continue;
     }
 #endif
-    out.push_back(sink->describe());
+    out.push_back(raw + sinks_[i]->describe());
   }
   if (window_) out.push_back("window");
   return out;
@@ -245,7 +257,8 @@ std::vector<std::string> RenderSession::outputs() const {
 std::vector<std::string> RenderSession::notes() const {
   std::vector<std::string> out;
   for (const auto& sink : sinks_) {
-    if (const auto* mp4 = dynamic_cast<const Mp4Sink*>(sink.get()); mp4 && !mp4->note().empty()) {
+    if (const auto* mp4 = dynamic_cast<const VideoFileSink*>(sink.get());
+        mp4 && !mp4->note().empty()) {
       out.push_back(mp4->describe() + ": " + mp4->note());
     }
   }

@@ -16,15 +16,17 @@ namespace dockring {
 class WindowSink;
 
 struct RenderOptions {
-  std::vector<std::string> sinks;  // window, mp4:PATH, png:DIR, rtsp://HOST:PORT/PATH, none
-  std::string rtspAuthFile;        // USER:PASSWORD that rtsp:// sinks require of clients
-  double fps = 30;                 // the rate MP4s play at and the window is paced to
-  bool paceWindow = true;          // wait out each frame period in the window (files at speed)
-  OverlayLayers layers;            // what is drawn at the start
-  bool overlay = true;             // draw any overlay at all
-  std::string snapshotDir = ".";   // where 's' writes PNGs
-  std::string recordDir = ".";     // where 'r' starts MP4s
-  std::string sourceName;          // for the HUD
+  // window, mp4:PATH, mkv:PATH, png:DIR, rtsp://HOST:PORT/PATH, none; "raw:" before one: the
+  // frames as captured
+  std::vector<std::string> sinks;
+  std::string rtspAuthFile;       // USER:PASSWORD that rtsp:// sinks require of clients
+  double fps = 30;                // the rate MP4s play at and the window is paced to
+  bool paceWindow = true;         // wait out each frame period in the window (files at speed)
+  OverlayLayers layers;           // what is drawn at the start
+  bool overlay = true;            // draw any overlay at all
+  std::string snapshotDir = ".";  // where 's' writes PNGs
+  std::string recordDir = ".";    // where 'r' starts MP4s
+  std::string sourceName;         // for the HUD
 };
 
 class RenderSession {
@@ -56,6 +58,7 @@ class RenderSession {
 
   RenderOptions options_;
   std::vector<std::unique_ptr<FrameSink>> sinks_;
+  std::vector<bool> rawSinks_;             // per sink: the frames as captured, not annotated
   std::unique_ptr<FrameSink> windowSink_;  // owns the window
   WindowSink* window_ = nullptr;           // the same, for its controls
   std::unique_ptr<FrameSink> recording_;   // started with 'r'

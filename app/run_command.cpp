@@ -137,8 +137,10 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
   render.snapshotDir = args.snapshotDir;
   render.recordDir = args.recordDir;
   render.sourceName = args.source;
-  for (const std::string& spec : args.sinks) {
-    if (spec.rfind("mp4:", 0) == 0 && !outputPathWritable(spec.substr(4), &reason)) {
+  for (std::string spec : args.sinks) {
+    if (spec.rfind("raw:", 0) == 0) spec = spec.substr(4);
+    const bool file = spec.rfind("mp4:", 0) == 0 || spec.rfind("mkv:", 0) == 0;
+    if (file && !outputPathWritable(spec.substr(4), &reason)) {
       err << "dockring run: cannot write " << spec.substr(4) << " (" << reason << ")\n";
       return 2;
     }

@@ -2,7 +2,7 @@
 # only when GLFW and OpenGL are found.
 add_library(dockring_ui
   frame_sink.cpp
-  mp4_sink.cpp
+  video_file_sink.cpp
   overlay.cpp
   png_sink.cpp
   window_input.cpp

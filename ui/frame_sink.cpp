@@ -6,8 +6,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "ui/mp4_sink.h"
 #include "ui/png_sink.h"
+#include "ui/video_file_sink.h"
 
 namespace dockring {
 
@@ -35,9 +35,11 @@ bool outputPathWritable(const std::string& path, std::string* reason) {
 std::unique_ptr<FrameSink> makeFileSink(const std::string& spec, double fps, std::string* error) {
   if (spec == "none") return std::make_unique<NullSink>();
   if (spec.rfind("mp4:", 0) == 0 && spec.size() > 4)
-    return Mp4Sink::open(spec.substr(4), fps, error);
+    return VideoFileSink::open(spec.substr(4), fps, error);
+  if (spec.rfind("mkv:", 0) == 0 && spec.size() > 4)
+    return VideoFileSink::open(spec.substr(4), fps, error, VideoFileFormat::Ffv1Matroska);
   if (spec.rfind("png:", 0) == 0 && spec.size() > 4) return PngSink::open(spec.substr(4), error);
-  *error = "unknown sink '" + spec + "' (window, mp4:PATH, png:DIR, none)";
+  *error = "unknown sink '" + spec + "' (window, mp4:PATH, mkv:PATH, png:DIR, rtsp://..., none)";
   return nullptr;
 }
 

@@ -11,6 +11,7 @@ add_executable(app_tests
   render_session_test.cpp
   run_command_test.cpp
   detections_datagrams_test.cpp
+  raw_recording_test.cpp
   synth_command_test.cpp
   yardstick_command_test.cpp
 )

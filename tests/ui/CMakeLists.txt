@@ -1,6 +1,6 @@
 set(UI_TESTS
   ../catch_main.cpp
-  mp4_sink_test.cpp
+  video_file_sink_test.cpp
   overlay_test.cpp
   png_sink_test.cpp
   window_input_test.cpp

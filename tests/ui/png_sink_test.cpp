@@ -34,7 +34,7 @@ TEST_CASE("sinks by spec", "[png]") {
   std::string error;
   CHECK(makeFileSink("none", 30, &error));
   CHECK_FALSE(makeFileSink("gif:x", 30, &error));
-  CHECK(error == "unknown sink 'gif:x' (window, mp4:PATH, png:DIR, none)");
+  CHECK(error == "unknown sink 'gif:x' (window, mp4:PATH, mkv:PATH, png:DIR, rtsp://..., none)");
 }
 
 }  // namespace dockring

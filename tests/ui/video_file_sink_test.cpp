@@ -1,4 +1,4 @@
-#include "ui/mp4_sink.h"
+#include "ui/video_file_sink.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -18,7 +18,7 @@ TEST_CASE("every frame written is in the H.264 MP4, odd sizes padded and said", 
   fs::create_directories(dir);
   const std::string path = (dir / "odd.mp4").string();
   std::string error;
-  auto sink = Mp4Sink::open(path, 25, &error);
+  auto sink = VideoFileSink::open(path, 25, &error);
   REQUIRE(sink);
   for (int i = 0; i < 25; ++i) {
     REQUIRE(sink->write(cv::Mat(121, 161, CV_8UC3, cv::Scalar(i * 10, 100, 50))));
@@ -31,9 +31,9 @@ TEST_CASE("every frame written is in the H.264 MP4, odd sizes padded and said", 
 
 TEST_CASE("an MP4 path that cannot be written is refused before any frame", "[mp4]") {
   std::string error;
-  CHECK_FALSE(Mp4Sink::open("/no/such/folder/out.mp4", 30, &error));
+  CHECK_FALSE(VideoFileSink::open("/no/such/folder/out.mp4", 30, &error));
   CHECK(error == "cannot write /no/such/folder/out.mp4 (no folder /no/such/folder)");
-  CHECK_FALSE(Mp4Sink::open(dockring::test::scratchDir().string(), 30, &error));
+  CHECK_FALSE(VideoFileSink::open(dockring::test::scratchDir().string(), 30, &error));
   CHECK(error.find("is a folder") != std::string::npos);
 }
 

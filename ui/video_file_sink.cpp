@@ -1,4 +1,4 @@
-#include "ui/mp4_sink.h"
+#include "ui/video_file_sink.h"
 
 #include <cmath>
 
@@ -15,7 +15,7 @@ extern "C" {
 
 namespace dockring {
 
-struct Mp4Sink::Encoder {
+struct VideoFileSink::Encoder {
   AVFormatContext* format = nullptr;
   AVCodecContext* codec = nullptr;
   AVStream* stream = nullptr;
@@ -44,86 +44,98 @@ std::string avError(int code) {
 
 }  // namespace
 
-Mp4Sink::Mp4Sink() = default;
+VideoFileSink::VideoFileSink() = default;
 
-Mp4Sink::~Mp4Sink() {
+VideoFileSink::~VideoFileSink() {
   close();
 }
 
-std::unique_ptr<Mp4Sink> Mp4Sink::open(const std::string& path, double fps, std::string* error) {
+std::unique_ptr<VideoFileSink> VideoFileSink::open(const std::string& path, double fps,
+                                                   std::string* error, VideoFileFormat format) {
   std::string reason;
   if (!outputPathWritable(path, &reason)) {
     *error = "cannot write " + path + " (" + reason + ")";
     return nullptr;
   }
-  auto sink = std::unique_ptr<Mp4Sink>(new Mp4Sink);
+  auto sink = std::unique_ptr<VideoFileSink>(new VideoFileSink);
   sink->path_ = path;
+  sink->format_ = format;
   sink->fps_ = fps > 0 ? fps : 30.0;
   return sink;
 }
 
-bool Mp4Sink::failed(const std::string& what, int code) {
+bool VideoFileSink::failed(const std::string& what, int code) {
   if (error_.empty()) error_ = what + " " + path_ + " failed (" + avError(code) + ")";
   return false;
 }
 
-bool Mp4Sink::start(cv::Size size) {
+bool VideoFileSink::start(cv::Size size) {
   // The reasons reach the user through error(); FFmpeg's own log would only repeat them.
   av_log_set_level(AV_LOG_FATAL);
   encoder_ = std::make_unique<Encoder>();
   Encoder& e = *encoder_;
-  int rc = avformat_alloc_output_context2(&e.format, nullptr, "mp4", path_.c_str());
+  const bool h264 = format_ == VideoFileFormat::H264Mp4;
+  // BGR0 keeps FFV1 in RGB: no colour conversion, so the pixels come back as written.
+  const AVPixelFormat pixels = h264 ? AV_PIX_FMT_YUV420P : AV_PIX_FMT_BGR0;
+  int rc =
+      avformat_alloc_output_context2(&e.format, nullptr, h264 ? "mp4" : "matroska", path_.c_str());
   if (rc < 0) return failed("opening", rc);
-  const AVCodec* h264 = avcodec_find_encoder(AV_CODEC_ID_H264);
-  if (h264 == nullptr) return failed("opening", AVERROR_ENCODER_NOT_FOUND);
+  const AVCodec* codec = avcodec_find_encoder(h264 ? AV_CODEC_ID_H264 : AV_CODEC_ID_FFV1);
+  if (codec == nullptr) return failed("opening", AVERROR_ENCODER_NOT_FOUND);
   e.stream = avformat_new_stream(e.format, nullptr);
-  e.codec = avcodec_alloc_context3(h264);
+  e.codec = avcodec_alloc_context3(codec);
   if (e.stream == nullptr || e.codec == nullptr) return failed("opening", AVERROR(ENOMEM));
   const AVRational rate = av_d2q(fps_, 100000);
   e.codec->width = size.width;
   e.codec->height = size.height;
-  e.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+  e.codec->pix_fmt = pixels;
   e.codec->framerate = rate;
   e.codec->time_base = av_inv_q(rate);
-  // A key frame a second: each one closes a fragment, so at most a second is lost at a cut.
-  e.codec->gop_size = std::max(1, static_cast<int>(std::lround(fps_)));
+  // H.264: a key frame a second, each closing a fragment, so at most a second is lost at a cut.
+  e.codec->gop_size = h264 ? std::max(1, static_cast<int>(std::lround(fps_))) : 1;
   if (e.format->oformat->flags & AVFMT_GLOBALHEADER) e.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* codecOptions = nullptr;
-  av_dict_set(&codecOptions, "preset", "veryfast", 0);
-  // No B-frames or look-ahead: a frame is written as it comes (what a live monitor wants), and
-  // the encoder holds a few frames instead of dozens (about 100 MB less at 1280x720).
-  av_dict_set(&codecOptions, "tune", "zerolatency", 0);
-  rc = avcodec_open2(e.codec, h264, &codecOptions);
+  if (h264) {
+    av_dict_set(&codecOptions, "preset", "veryfast", 0);
+    // No B-frames or look-ahead: a frame is written as it comes (what a live monitor wants),
+    // and the encoder holds a few frames instead of dozens (about 100 MB less at 1280x720).
+    av_dict_set(&codecOptions, "tune", "zerolatency", 0);
+  } else {
+    av_dict_set(&codecOptions, "level", "3", 0);  // slices: encoded on several threads
+    av_dict_set(&codecOptions, "slicecrc", "1", 0);
+  }
+  rc = avcodec_open2(e.codec, codec, &codecOptions);
   av_dict_free(&codecOptions);
-  if (rc < 0) return failed("opening the H.264 encoder for", rc);
+  if (rc < 0) return failed(h264 ? "opening the H.264 encoder for" : "opening FFV1 for", rc);
   avcodec_parameters_from_context(e.stream->codecpar, e.codec);
   e.stream->time_base = e.codec->time_base;
   rc = avio_open(&e.format->pb, path_.c_str(), AVIO_FLAG_WRITE);
   if (rc < 0) return failed("opening", rc);
   AVDictionary* muxOptions = nullptr;
-  av_dict_set(&muxOptions, "movflags", "frag_keyframe+empty_moov+default_base_moof", 0);
+  if (h264) av_dict_set(&muxOptions, "movflags", "frag_keyframe+empty_moov+default_base_moof", 0);
   rc = avformat_write_header(e.format, &muxOptions);
   av_dict_free(&muxOptions);
   if (rc < 0) return failed("writing", rc);
   e.headerWritten = true;
   e.scaler = sws_getContext(size.width, size.height, AV_PIX_FMT_BGR24, size.width, size.height,
-                            AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+                            pixels, SWS_BILINEAR, nullptr, nullptr, nullptr);
   e.frame = av_frame_alloc();
   e.packet = av_packet_alloc();
   if (e.scaler == nullptr || e.frame == nullptr || e.packet == nullptr)
     return failed("opening", AVERROR(ENOMEM));
-  e.frame->format = AV_PIX_FMT_YUV420P;
+  e.frame->format = pixels;
   e.frame->width = size.width;
   e.frame->height = size.height;
   rc = av_frame_get_buffer(e.frame, 0);
   return rc < 0 ? failed("opening", rc) : true;
 }
 
-bool Mp4Sink::write(const cv::Mat& frame) {
+bool VideoFileSink::write(const cv::Mat& frame) {
   if (closed_ || !error_.empty()) return false;
   if (!encoder_) {
-    // H.264 in 4:2:0 needs even sizes.
-    size_ = {frame.cols + frame.cols % 2, frame.rows + frame.rows % 2};
+    // H.264 in 4:2:0 needs even sizes; FFV1 in RGB takes any.
+    const bool even = format_ == VideoFileFormat::H264Mp4;
+    size_ = {frame.cols + (even ? frame.cols % 2 : 0), frame.rows + (even ? frame.rows % 2 : 0)};
     if (size_ != frame.size()) {
       note_ = std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + " padded to " +
               std::to_string(size_.width) + "x" + std::to_string(size_.height) + " for H.264";
@@ -151,7 +163,7 @@ bool Mp4Sink::write(const cv::Mat& frame) {
   return true;
 }
 
-bool Mp4Sink::encode(const cv::Mat& bgr) {
+bool VideoFileSink::encode(const cv::Mat& bgr) {
   Encoder& e = *encoder_;
   int rc = av_frame_make_writable(e.frame);
   if (rc < 0) return failed("encoding for", rc);
@@ -167,7 +179,7 @@ bool Mp4Sink::encode(const cv::Mat& bgr) {
 
 // Writes every packet the encoder has ready; the file's own error (a full disk) is checked too,
 // since the muxer's buffered writes report it late.
-bool Mp4Sink::drain() {
+bool VideoFileSink::drain() {
   Encoder& e = *encoder_;
   for (;;) {
     int rc = avcodec_receive_packet(e.codec, e.packet);
@@ -188,7 +200,7 @@ bool Mp4Sink::drain() {
   return true;
 }
 
-bool Mp4Sink::close() {
+bool VideoFileSink::close() {
   if (closed_) return error_.empty();
   closed_ = true;
   if (!encoder_) return error_.empty();
