@@ -12,6 +12,7 @@ add_library(dockring_app STATIC
   devices_command.cpp
   detection_json.cpp
   eval_command.cpp
+  panel_feed.cpp
   pipeline.cpp
   pose_json.cpp
   render_session.cpp

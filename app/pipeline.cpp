@@ -93,6 +93,20 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
+void LiveDetectorOptions::set(const DetectorOptions& options) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  options_ = options;
+  ++version_;
+}
+
+bool LiveDetectorOptions::takeNewer(uint64_t* seen, DetectorOptions* out) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (version_ == *seen) return false;
+  *seen = version_;
+  *out = options_;
+  return true;
+}
+
 RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
                        const std::function<bool(const FrameResult&)>& onResult,
                        const std::function<void(const PipelineStats&)>& onStats) {
@@ -128,7 +142,13 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
     RingTracker tracker(options.detector, options.tracking);
     std::optional<PoseTrack> pose = options.pose;
     int64_t index = 0;
+    uint64_t optionsSeen = 0;
     while (std::optional<Captured> c = mailbox.take()) {
+      if (DetectorOptions changed;
+          options.liveDetector && options.liveDetector->takeNewer(&optionsSeen, &changed)) {
+        detector = EllipseDetector(changed);
+        tracker.setDetectorOptions(changed);
+      }
       FrameResult r;
       r.index = index++;
       r.frame = std::move(c->frame);

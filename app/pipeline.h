@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,20 @@
 
 namespace dockring {
 
+// Detector options changed during a run (the operator's panel), handed to the worker, which
+// takes them before its next frame.
+class LiveDetectorOptions {
+ public:
+  void set(const DetectorOptions& options);
+  // The options set since version `*seen` into `out`, and true; false when none are newer.
+  bool takeNewer(uint64_t* seen, DetectorOptions* out) const;
+
+ private:
+  mutable std::mutex mutex_;
+  DetectorOptions options_;
+  uint64_t version_ = 0;
+};
+
 struct PipelineOptions {
   DetectMode mode = DetectMode::Ring;
   bool track = true;  // ring mode: search around the last ring first (RingTracker)
@@ -27,6 +42,8 @@ struct PipelineOptions {
   double maxSeconds = 0;                    // stop after this long, 0 = no bound
   bool keepArcs = true;                     // copy the frame's arcs into each result (for drawing)
   const std::atomic<bool>* stop = nullptr;  // set elsewhere (a signal) to end the run
+  // When set, newer detector options found here replace `detector` from the next frame on.
+  const LiveDetectorOptions* liveDetector = nullptr;
   // With a calibrated camera (--camera, --ring-radius): each reported ellipse's pose, computed
   // on the worker by a copy of this track. A frame the calibration does not fit ends the run.
   std::optional<PoseTrack> pose;

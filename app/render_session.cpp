@@ -2,9 +2,11 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include <opencv2/imgproc.hpp>
 
+#include "app/config_file.h"
 #include "app/detect_command.h"
 #include "ui/video_file_sink.h"
 #ifdef DOCKRING_HAVE_RTSP
@@ -59,8 +61,12 @@ std::unique_ptr<RenderSession> RenderSession::open(const RenderOptions& options,
     if (spec == "window") {
 #ifdef DOCKRING_HAVE_WINDOW
       std::string why;
-      std::unique_ptr<WindowSink> window = WindowSink::open(
-          "dockring: " + options.sourceName, options.paceWindow ? options.fps : 0.0, &why);
+      WindowOptions windowOptions;
+      windowOptions.title = "dockring: " + options.sourceName;
+      windowOptions.fps = options.paceWindow ? options.fps : 0.0;
+      windowOptions.panel = options.panel;
+      windowOptions.widgetMapPath = options.widgetMapPath;
+      std::unique_ptr<WindowSink> window = WindowSink::open(windowOptions, &why);
       if (!window) {
         *error = "window: " + why;
         return nullptr;
@@ -69,6 +75,9 @@ std::unique_ptr<RenderSession> RenderSession::open(const RenderOptions& options,
       session->windowSink_ = std::move(window);
       session->window_->controls().layers = options.layers;
       session->window_->controls().overlay = options.overlay;
+      session->window_->controls().thresholds = thresholdsOf(options.detector);
+      session->detector_ = options.detector;
+      session->panelFeed_ = std::make_unique<PanelFeed>(options.sourceName, options.coastFrames);
       continue;
 #else
       *error = "window: this build has no window sink (GLFW was not found)";
@@ -177,6 +186,8 @@ bool RenderSession::present(const FrameResult& r) {
   }
 #ifdef DOCKRING_HAVE_WINDOW
   if (window_) {
+    panelFeed_->add(r);
+    window_->setPanel(panelFeed_->view(recording_ ? recording_->describe() : "", lastSaved_));
     window_->write(annotated_);
     if (!handleRequests(r)) return false;
     // Paused: the pipeline waits here (files: nothing is read; live: the newest frame wins).
@@ -184,6 +195,7 @@ bool RenderSession::present(const FrameResult& r) {
     while (controls.paused && !controls.stepOne && !controls.quit) {
       window_->waitEvents(0.05);
       if (!handleRequests(r)) return false;
+      window_->setPanel(panelFeed_->view(recording_ ? recording_->describe() : "", lastSaved_));
       // A layer toggled while paused redraws the paused frame.
       if (!sameLayers(effectiveLayers(controls), drawn)) {
         drawn = effectiveLayers(controls);
@@ -198,8 +210,44 @@ bool RenderSession::present(const FrameResult& r) {
   return true;
 }
 
+void RenderSession::setStats(const PipelineStats& stats) {
+  if (panelFeed_) panelFeed_->setStats(stats);
+}
+
+void RenderSession::applyThresholds(DisplayControls* controls) {
+  controls->thresholdsChanged = false;
+  DetectorOptions changed = detector_;
+  dockring::applyThresholds(controls->thresholds, &changed);
+  if (const std::string problem = changed.Check(); !problem.empty() || !options_.liveDetector) {
+    std::fprintf(stderr, "thresholds not changed: %s\n",
+                 problem.empty() ? "this run's detector takes none" : problem.c_str());
+    controls->thresholds = thresholdsOf(detector_);
+    return;
+  }
+  detector_ = changed;
+  options_.liveDetector->set(detector_);
+  const DetectorThresholds& t = controls->thresholds;
+  std::fprintf(stderr, "thresholds from the next frame: canny %.1f/%.1f, T_d %.2f, support %.2f\n",
+               t.cannyLow, t.cannyHigh, t.inlierDistance, t.minSupport);
+}
+
+void RenderSession::saveConfig() {
+  std::ofstream out(options_.configPath, std::ios::trunc);
+  out << optionsToJson(detector_).dump(2) << "\n";
+  out.flush();
+  const bool ok = static_cast<bool>(out);
+  lastSaved_ = ok ? options_.configPath : "";
+  std::fprintf(stderr, "%s %s\n", ok ? "config saved:" : "cannot write config",
+               options_.configPath.c_str());
+}
+
 bool RenderSession::handleRequests(const FrameResult& r) {
   DisplayControls& controls = window_ ? window_->controls() : headless_;
+  if (controls.thresholdsChanged) applyThresholds(&controls);
+  if (controls.saveConfig) {
+    controls.saveConfig = false;
+    saveConfig();
+  }
   namespace fs = std::filesystem;
   char name[64];
   if (controls.snapshot) {
@@ -207,8 +255,9 @@ bool RenderSession::handleRequests(const FrameResult& r) {
     std::snprintf(name, sizeof name, "dockring_snapshot_%06lld.png",
                   static_cast<long long>(r.index));
     const std::string path = (fs::path(options_.snapshotDir) / name).string();
-    std::fprintf(stderr, "%s %s\n",
-                 writeImageFile(path, annotated_) ? "snapshot:" : "cannot write snapshot",
+    const bool written = writeImageFile(path, annotated_);
+    if (written) lastSaved_ = path;
+    std::fprintf(stderr, "%s %s\n", written ? "snapshot:" : "cannot write snapshot",
                  path.c_str());
   }
   if (controls.toggleRecord) {
@@ -234,6 +283,12 @@ bool RenderSession::close() {
   bool ok = true;
   for (auto& sink : sinks_) ok = sink->close() && ok;
   if (recording_) ok = recording_->close() && ok;
+  if (window_ && windowSummary_.empty()) {
+    char summary[96];
+    std::snprintf(summary, sizeof summary, "window (%lld frames drawn, median %.2f ms each)",
+                  static_cast<long long>(window_->framesDrawn()), window_->medianDrawMs());
+    windowSummary_ = summary;
+  }
   if (windowSink_) windowSink_->close();
   return ok;
 }
@@ -250,7 +305,7 @@ std::vector<std::string> RenderSession::outputs() const {
 #endif
     out.push_back(raw + sinks_[i]->describe());
   }
-  if (window_) out.push_back("window");
+  if (window_) out.push_back(windowSummary_.empty() ? "window" : windowSummary_);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/panel_feed.h"
 #include "app/pipeline.h"
 #include "ui/frame_sink.h"
 #include "ui/window_input.h"
@@ -26,7 +27,16 @@ struct RenderOptions {
   bool overlay = true;            // draw any overlay at all
   std::string snapshotDir = ".";  // where 's' writes PNGs
   std::string recordDir = ".";    // where 'r' starts MP4s
-  std::string sourceName;         // for the HUD
+  std::string sourceName;         // for the HUD and the panel
+  // The window's panel: shown at the start, the detector options its thresholds start from and
+  // are handed to (null: the thresholds are not offered), where "save config" writes, the
+  // tracker's coast length (misses shown as COASTING), and the widget map for scripts.
+  bool panel = true;
+  DetectorOptions detector;
+  LiveDetectorOptions* liveDetector = nullptr;
+  std::string configPath = "dockring_config.json";
+  int coastFrames = 2;
+  std::string widgetMapPath;
 };
 
 class RenderSession {
@@ -39,6 +49,9 @@ class RenderSession {
   // Draws and shows one result. False when the run should stop: the operator quit or a sink
   // failed (error() says which and why).
   bool present(const FrameResult& result);
+
+  // The pipeline's once-a-second figures, for the panel.
+  void setStats(const PipelineStats& stats);
 
   // Closes every sink; false when one failed to finish.
   bool close();
@@ -54,6 +67,8 @@ class RenderSession {
   RenderSession() = default;
   std::vector<std::string> hudLines(const FrameResult& r) const;
   bool handleRequests(const FrameResult& r);
+  void applyThresholds(DisplayControls* controls);
+  void saveConfig();
   void annotate(const FrameResult& r, const OverlayLayers& layers);
 
   RenderOptions options_;
@@ -68,6 +83,10 @@ class RenderSession {
   std::chrono::steady_clock::time_point lastDone_;
   int64_t framesShown_ = 0;
   std::string error_;
+  std::unique_ptr<PanelFeed> panelFeed_;  // with a window
+  DetectorOptions detector_;              // the options the panel last handed over
+  std::string lastSaved_;
+  std::string windowSummary_;  // kept past the window's close, for outputs()
 };
 
 }  // namespace dockring

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -137,6 +138,16 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
   render.snapshotDir = args.snapshotDir;
   render.recordDir = args.recordDir;
   render.sourceName = args.source;
+  render.panel = !args.noPanel;
+  render.detector = pipeline.detector;
+  LiveDetectorOptions liveDetector;
+  pipeline.liveDetector = &liveDetector;
+  render.liveDetector = &liveDetector;
+  render.coastFrames = pipeline.tracking.coastFrames;
+  render.configPath =
+      (std::filesystem::path(args.snapshotDir) / "dockring_config.json").string();
+  // For scripts that click the panel (the window test): where each control lies.
+  if (const char* map = std::getenv("DOCKRING_WIDGET_MAP")) render.widgetMapPath = map;
   for (std::string spec : args.sinks) {
     if (spec.rfind("raw:", 0) == 0) spec = spec.substr(4);
     const bool file = spec.rfind("mp4:", 0) == 0 || spec.rfind("mkv:", 0) == 0;
@@ -223,6 +234,7 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
         return true;
       },
       [&](const PipelineStats& s) {
+        session->setStats(s);
         std::lock_guard<std::mutex> lock(errMutex);
         if (!args.quiet) printStats(args.source, s, err);
       });

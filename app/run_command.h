@@ -36,6 +36,7 @@ struct RunArgs {
   bool noOverlay = false;         // sinks get the bare frames
   bool allArcs = false;           // draw every arc, not only the ring's
   bool noHud = false;             // no text lines
+  bool noPanel = false;           // the window starts without its panel
   std::string snapshotDir = ".";  // window key 's' writes here
   std::string recordDir = ".";    // window key 'r' records here
   // Called after each processed frame with the count so far and the source's frame count

@@ -51,6 +51,10 @@ void RingTracker::reset() {
   sinceFullSearch_ = 0;
 }
 
+void RingTracker::setDetectorOptions(const DetectorOptions& options) {
+  detector_ = EllipseDetector(options);
+}
+
 std::optional<Ellipse> RingTracker::predictRing() const {
   // Only a confirmed track is followed: two rings in a row of about one size and place. A single
   // wrong answer (a marker inside the hatch) then cannot steer the next search. A confirmed

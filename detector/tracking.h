@@ -69,6 +69,9 @@ class RingTracker {
   // Forgets the past (a cut in the video, a new source).
   void reset();
 
+  // Detects with `options` from the next frame on, keeping the track.
+  void setDetectorOptions(const DetectorOptions& options);
+
   // The window the last track() searched by detection, empty when it tried none, and what gave
   // the answer.
   const cv::Rect& lastWindow() const { return window_; }

@@ -1,5 +1,5 @@
 # Drawing what the detector saw, and the sinks that show or store it. The window sink compiles
-# only when GLFW and OpenGL are found.
+# only when GLFW, OpenGL and Dear ImGui are found.
 add_library(dockring_ui
   frame_sink.cpp
   video_file_sink.cpp
@@ -16,14 +16,18 @@ target_link_libraries(dockring_ui PRIVATE PkgConfig::LIBAV)
 find_package(glfw3 3.3 QUIET)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL QUIET)
-if(glfw3_FOUND AND OpenGL_FOUND)
-  target_sources(dockring_ui PRIVATE window_sink.cpp)
+# Dear ImGui draws the panel: Debian's libimgui-dev, a static library with the GLFW and OpenGL3
+# backends.
+pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+if(glfw3_FOUND AND OpenGL_FOUND AND IMGUI_FOUND)
+  target_sources(dockring_ui PRIVATE window_sink.cpp window_panel.cpp)
   target_link_libraries(dockring_ui PUBLIC glfw OpenGL::GL)
+  target_link_libraries(dockring_ui PRIVATE PkgConfig::IMGUI ${CMAKE_DL_LIBS})
   target_compile_definitions(dockring_ui PUBLIC DOCKRING_HAVE_WINDOW)
   set(DOCKRING_WINDOW_FOUND ON PARENT_SCOPE)
   message(STATUS "dockring: window sink through GLFW")
 else()
-  message(STATUS "dockring: GLFW or OpenGL not found, no window sink")
+  message(STATUS "dockring: GLFW, OpenGL or Dear ImGui not found, no window sink")
 endif()
 
 # The RTSP sink compiles when gst-rtsp-server is found.

@@ -23,6 +23,9 @@ void applyKey(int key, DisplayControls* c) {
     case 'H':
       c->layers.hud = !c->layers.hud;
       break;
+    case 'P':
+      c->panel = !c->panel;
+      break;
     case 'S':
       c->snapshot = true;
       break;
@@ -36,6 +39,18 @@ void applyKey(int key, DisplayControls* c) {
     default:
       break;
   }
+}
+
+DetectorThresholds thresholdsOf(const DetectorOptions& o) {
+  return {o.edges.cannyLow, o.edges.cannyHigh, o.validation.inlierDistance,
+          o.selection.minSupportRing};
+}
+
+void applyThresholds(const DetectorThresholds& t, DetectorOptions* o) {
+  o->edges.cannyLow = t.cannyLow;
+  o->edges.cannyHigh = t.cannyHigh;
+  o->validation.inlierDistance = t.inlierDistance;
+  o->selection.minSupportRing = t.minSupport;
 }
 
 OverlayLayers effectiveLayers(const DisplayControls& c) {

@@ -1,9 +1,21 @@
 // What the operator's keys do to the display, apart from any window or GL code.
 #pragma once
 
+#include "detector/detector.h"
 #include "ui/overlay.h"
 
 namespace dockring {
+
+// The detector thresholds an operator turns while watching: Canny's two, the paper's T_d and the
+// ring's minimum perimeter support.
+struct DetectorThresholds {
+  double cannyLow = 0, cannyHigh = 0;
+  double inlierDistance = 0;  // T_d, pixels
+  double minSupport = 0;      // ring mode's minimum perimeter support, 0..1
+};
+
+DetectorThresholds thresholdsOf(const DetectorOptions& options);
+void applyThresholds(const DetectorThresholds& thresholds, DetectorOptions* options);
 
 struct DisplayControls {
   bool paused = false;
@@ -13,10 +25,16 @@ struct DisplayControls {
   bool toggleRecord = false;  // start or stop an MP4 recording (consumed by the caller)
   bool overlay = true;        // every overlay layer at once
   OverlayLayers layers;
+  bool panel = true;  // the panel beside the frame in the window
+  // The thresholds the panel shows; `thresholdsChanged` is set when the operator entered a new
+  // value, `saveConfig` when they asked for the config file (both consumed by the caller).
+  DetectorThresholds thresholds;
+  bool thresholdsChanged = false;
+  bool saveConfig = false;
 };
 
 // Keys (GLFW key codes, which are ASCII for these): space pause/resume, '.' step when paused,
-// o overlay, a all arcs, h HUD, s snapshot, r record, q or Escape quit.
+// o overlay, a all arcs, h HUD, p panel, s snapshot, r record, q or Escape quit.
 void applyKey(int key, DisplayControls* controls);
 
 // The layers to draw now: none when the overlay is off.
