@@ -93,7 +93,9 @@ void drawRing(const PanelView& v, std::vector<WidgetRect>* widgets) {
     note("ring_values", widgets);
     ImGui::Text("score %.2f  support %.2f", v.score, v.support);
   } else {
-    ImGui::Text("no ring in this frame");
+    // As many lines as with a ring: the controls below stay where they were.
+    ImGui::TextUnformatted("no ring in this frame");
+    for (int line = 0; line < 3; ++line) ImGui::TextUnformatted("");
   }
   if (v.hasPose) {
     ImGui::Text("range %.3f m  tilt %.1f deg", v.rangeM, v.tiltDeg);
@@ -150,14 +152,15 @@ void drawPlayback(const PanelView& v, DisplayControls* c, std::vector<WidgetRect
   ImGui::Checkbox("all arcs", &c->layers.allArcs);
 }
 
-// A value typed in (Enter) or stepped counts; the caller checks it against the options' bounds.
+// The caller checks a committed value against the options' bounds.
 void threshold(const char* label, double* value, double step, const char* format,
                DisplayControls* c, std::vector<WidgetRect>* widgets) {
   ImGui::SetNextItemWidth(170);
-  if (ImGui::InputDouble(label, value, step, step * 10, format,
-                         ImGuiInputTextFlags_EnterReturnsTrue)) {
-    c->thresholdsChanged = true;
-  }
+  // Enter, a step button, or leaving the field after typing commits; keystrokes alone do not
+  // (half-typed values would reach the detector).
+  const bool entered = ImGui::InputDouble(label, value, step, step * 10, format,
+                                          ImGuiInputTextFlags_EnterReturnsTrue);
+  if (entered || ImGui::IsItemDeactivatedAfterEdit()) c->thresholdsChanged = true;
   note(label, widgets);
 }
 

@@ -6,7 +6,7 @@ set(UI_TESTS
   window_input_test.cpp
 )
 if(DOCKRING_WINDOW_FOUND)
-  list(APPEND UI_TESTS window_sink_test.cpp)
+  list(APPEND UI_TESTS window_sink_test.cpp window_panel_test.cpp)
 endif()
 add_executable(ui_tests ${UI_TESTS})
 target_link_libraries(ui_tests PRIVATE dockring_ui dockring_synth Catch2::Catch2)

@@ -1,6 +1,6 @@
 // The window sink end to end: dockring run with --sink window on an X display (Xvfb started
 // here when none is set), checked by screenshot (ImageMagick import) and driven by keys
-// (xdotool).
+// (xdotool). The panel's own test is window_panel_test.cpp.
 #include "ui/window_sink.h"
 
 #include <cstdio>
@@ -14,77 +14,20 @@
 #include "synth/synth_sequence.h"
 #include "tests/child_process.h"
 #include "tests/scratch_dir.h"
+#include "tests/ui/x_display.h"
 
 namespace dockring {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
+using test::lineCount;
+using test::Screenshot;
+using test::TestDisplay;
+
 namespace {
 
 const fs::path kDir = dockring::test::scratchDir() / "dockring_window_test";
-
-std::string capture(const std::string& cmd) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  char buffer[256];
-  while (pipe && fgets(buffer, sizeof buffer, pipe.get())) out += buffer;
-  return out;
-}
-
-int lineCount(const fs::path& p) {
-  std::ifstream in(p);
-  int n = 0;
-  std::string line;
-  while (std::getline(in, line)) ++n;
-  return n;
-}
-
-// An X display for the test: $DISPLAY, else a private Xvfb.
-class TestDisplay {
- public:
-  TestDisplay() {
-    if (const char* d = std::getenv("DISPLAY"); d != nullptr && *d != '\0') {
-      name_ = d;
-      return;
-    }
-    const int number = 90 + getpid() % 100;
-    name_ = ":" + std::to_string(number);
-    xvfb_ = std::make_unique<test::ChildProcess>(
-        std::vector<std::string>{"Xvfb", name_, "-screen", "0", "1280x800x24", "-nolisten", "tcp"},
-        "/dev/null", "/dev/null");
-    const std::string socket = "/tmp/.X11-unix/X" + std::to_string(number);
-    for (int i = 0; i < 100 && !fs::exists(socket); ++i) std::this_thread::sleep_for(50ms);
-    std::this_thread::sleep_for(200ms);
-  }
-  const std::string& name() const { return name_; }
-
- private:
-  std::string name_;
-  std::unique_ptr<test::ChildProcess> xvfb_;
-};
-
-// The screen and where the dockring window lies on it.
-struct Screenshot {
-  cv::Mat image;
-  cv::Rect window;
-};
-
-Screenshot screenshot(const std::string& display) {
-  Screenshot s;
-  const std::string geometry = capture(
-      "DISPLAY=" + display + " xdotool search --name '^dockring' getwindowgeometry 2>/dev/null");
-  // xdotool prints "  Position: X,Y (screen: 0)" and "  Geometry: WxH".
-  const size_t position = geometry.find("Position: "), size = geometry.find("Geometry: ");
-  if (position != std::string::npos)
-    std::sscanf(geometry.c_str() + position, "Position: %d,%d", &s.window.x, &s.window.y);
-  if (size != std::string::npos)
-    std::sscanf(geometry.c_str() + size, "Geometry: %dx%d", &s.window.width, &s.window.height);
-  const std::string path = (kDir / "shot.png").string();
-  std::system(("import -display " + display + " -window root " + path + " 2>/dev/null").c_str());
-  s.image = cv::imread(path);
-  return s;
-}
 
 bool isGreen(const cv::Vec3b& p) {
   return p[1] > 180 && p[0] < 110 && p[2] < 110;
@@ -116,7 +59,8 @@ std::pair<double, int> greenAlong(const Screenshot& s, const Ellipse& e, cv::Siz
     }
     hits += found;
   }
-  const double r = std::max(e.a, e.b) * scale + 6;
+  // Quarter IV's arc is drawn in green too, 2-3 frame pixels outside the fit.
+  const double r = std::max(e.a, e.b) * (scale + 0.05) + 8;
   const cv::Point2d centre(origin.x + e.x * scale, origin.y + e.y * scale);
   int elsewhere = 0;
   for (int y = 0; y < s.image.rows; ++y) {
@@ -126,13 +70,6 @@ std::pair<double, int> greenAlong(const Screenshot& s, const Ellipse& e, cv::Siz
     }
   }
   return {double(hits) / samples, elsewhere};
-}
-
-void key(const std::string& display, const std::string& name) {
-  std::system(
-      ("DISPLAY=" + display + " xdotool search --name '^dockring' key " + name + " 2>/dev/null")
-          .c_str());
-  std::this_thread::sleep_for(400ms);
 }
 
 }  // namespace
@@ -152,34 +89,34 @@ TEST_CASE("the window shows the frame with its ellipse, and the keys act", "[win
   const fs::path detections = kDir / "window.jsonl";
   test::ChildProcess run({DOCKRING_BINARY, "run", "--quiet", "--no-hud", "--source",
                           "images:" + (kDir / "frames").string(), "--realtime", "--fps", "15",
-                          "--sink", "window", "--detections", detections.string()},
+                          "--sink", "window", "--no-panel", "--detections", detections.string()},
                          (kDir / "run.out").string(), (kDir / "run.err").string(),
                          {"DISPLAY=" + display.name()});
   REQUIRE(run.started());
   for (int i = 0; i < 100 && lineCount(detections) < 5; ++i) std::this_thread::sleep_for(100ms);
   REQUIRE(lineCount(detections) >= 5);
 
-  const Screenshot shown = screenshot(display.name());
+  const Screenshot shown = test::screenshot(display.name(), kDir / "shot.png");
   REQUIRE(!shown.image.empty());
   REQUIRE(shown.window.area() > 0);
   const auto [along, elsewhere] = greenAlong(shown, *f.truth, {640, 480});
   CHECK(along > 0.9);
   CHECK(elsewhere == 0);
 
-  key(display.name(), "space");  // pause: no more frames processed
+  test::sendKey(display.name(), "space");  // pause: no more frames processed
   const int paused = lineCount(detections);
   std::this_thread::sleep_for(1s);
   CHECK(lineCount(detections) == paused);
-  key(display.name(), "period");  // step: exactly one
+  test::sendKey(display.name(), "period");  // step: exactly one
   CHECK(lineCount(detections) == paused + 1);
-  key(display.name(), "o");  // overlay off, redrawn while paused
-  CHECK(greenAlong(screenshot(display.name()), *f.truth, {640, 480}).first < 0.1);
-  key(display.name(), "o");
-  CHECK(greenAlong(screenshot(display.name()), *f.truth, {640, 480}).first > 0.9);
-  key(display.name(), "space");  // resume
+  test::sendKey(display.name(), "o");  // overlay off, redrawn while paused
+  CHECK(greenAlong(test::screenshot(display.name(), kDir / "shot.png"), *f.truth, {640, 480}).first < 0.1);
+  test::sendKey(display.name(), "o");
+  CHECK(greenAlong(test::screenshot(display.name(), kDir / "shot.png"), *f.truth, {640, 480}).first > 0.9);
+  test::sendKey(display.name(), "space");  // resume
   std::this_thread::sleep_for(500ms);
   CHECK(lineCount(detections) > paused + 2);
-  key(display.name(), "q");
+  test::sendKey(display.name(), "q");
   CHECK(run.wait(5s) == 0);
 }
 
@@ -188,7 +125,7 @@ TEST_CASE("without a display the window sink says so", "[window]") {
   const std::string keep = saved ? saved : "";
   unsetenv("DISPLAY");
   std::string error;
-  CHECK_FALSE(WindowSink::open("dockring", 30, &error));
+  CHECK_FALSE(WindowSink::open(WindowOptions(), &error));
   CHECK(error.find("no display (DISPLAY is not set)") == 0);
   if (!keep.empty()) setenv("DISPLAY", keep.c_str(), 1);
 }
