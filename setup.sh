@@ -11,7 +11,8 @@ PACKAGES=(build-essential cmake pkg-config
   libopencv-dev libopencv-contrib-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev catch2
   libv4l-dev libaravis-dev libusb-1.0-0-dev aravis-tools-cli aravis-tools libglfw3-dev
-  ffmpeg xvfb xauth imagemagick xdotool
+  libimgui-dev fonts-dejavu-core
+  ffmpeg xvfb xauth imagemagick xdotool tesseract-ocr
   slurm-wlm munge
   libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev libgstrtspserver-1.0-dev
   gstreamer1.0-tools gstreamer1.0-plugins-base

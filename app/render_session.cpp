@@ -187,7 +187,7 @@ bool RenderSession::present(const FrameResult& r) {
 #ifdef DOCKRING_HAVE_WINDOW
   if (window_) {
     panelFeed_->add(r);
-    window_->setPanel(panelFeed_->view(recording_ ? recording_->describe() : "", lastSaved_));
+    window_->setPanel(panelView());
     window_->write(annotated_);
     if (!handleRequests(r)) return false;
     // Paused: the pipeline waits here (files: nothing is read; live: the newest frame wins).
@@ -195,7 +195,7 @@ bool RenderSession::present(const FrameResult& r) {
     while (controls.paused && !controls.stepOne && !controls.quit) {
       window_->waitEvents(0.05);
       if (!handleRequests(r)) return false;
-      window_->setPanel(panelFeed_->view(recording_ ? recording_->describe() : "", lastSaved_));
+      window_->setPanel(panelView());
       // A layer toggled while paused redraws the paused frame.
       if (!sameLayers(effectiveLayers(controls), drawn)) {
         drawn = effectiveLayers(controls);
@@ -208,6 +208,24 @@ bool RenderSession::present(const FrameResult& r) {
   }
 #endif
   return true;
+}
+
+PanelView RenderSession::panelView() const {
+  PanelView view = panelFeed_->view(recording_ ? recording_->describe() : "", lastSaved_);
+  if (options_.camera) {
+    for (const CameraControl& c : options_.camera->list())
+      view.camera.push_back({c.name, c.minimum, c.maximum, c.step, c.value, c.onOff});
+  }
+  return view;
+}
+
+void RenderSession::applyCameraRequests(DisplayControls* controls) {
+  if (options_.camera) {
+    for (const auto& [name, value] : controls->cameraRequests) options_.camera->request(name, value);
+    for (const std::string& problem : options_.camera->takeProblems())
+      std::fprintf(stderr, "camera: %s\n", problem.c_str());
+  }
+  controls->cameraRequests.clear();
 }
 
 void RenderSession::setStats(const PipelineStats& stats) {
@@ -244,6 +262,7 @@ void RenderSession::saveConfig() {
 bool RenderSession::handleRequests(const FrameResult& r) {
   DisplayControls& controls = window_ ? window_->controls() : headless_;
   if (controls.thresholdsChanged) applyThresholds(&controls);
+  applyCameraRequests(&controls);
   if (controls.saveConfig) {
     controls.saveConfig = false;
     saveConfig();

@@ -37,6 +37,7 @@ struct RenderOptions {
   std::string configPath = "dockring_config.json";
   int coastFrames = 2;
   std::string widgetMapPath;
+  CameraControls* camera = nullptr;  // the source's settings the panel offers, or null
 };
 
 class RenderSession {
@@ -68,6 +69,9 @@ class RenderSession {
   std::vector<std::string> hudLines(const FrameResult& r) const;
   bool handleRequests(const FrameResult& r);
   void applyThresholds(DisplayControls* controls);
+  void applyCameraRequests(DisplayControls* controls);
+  // The panel's values for the frame `panelFeed_` was given last.
+  PanelView panelView() const;
   void saveConfig();
   void annotate(const FrameResult& r, const OverlayLayers& layers);
 

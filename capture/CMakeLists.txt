@@ -3,6 +3,7 @@
 # (LIBV4L_FOUND and ARAVIS_FOUND come from the top-level CMakeLists.txt.)
 
 add_library(dockring_capture
+  camera_controls.cpp
   frame_source.cpp
   reconnecting_source.cpp
   images_source.cpp
@@ -23,7 +24,7 @@ else()
   message(STATUS "dockring: libv4l2 not found, no V4L2 capture")
 endif()
 if(ARAVIS_FOUND)
-  target_sources(dockring_capture PRIVATE aravis_source.cpp)
+  target_sources(dockring_capture PRIVATE aravis_controls.cpp aravis_source.cpp)
   target_link_libraries(dockring_capture PUBLIC PkgConfig::ARAVIS)
   target_compile_definitions(dockring_capture PUBLIC DOCKRING_HAVE_ARAVIS)
   message(STATUS "dockring: GigE/USB3 Vision capture through Aravis")

@@ -12,6 +12,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "capture/aravis_controls.h"
 #include "capture/frame_id_gap.h"
 
 namespace dockring {
@@ -131,6 +132,7 @@ std::unique_ptr<AravisSource> AravisSource::open(const std::string& id,
   source->gigE_ = arv_camera_is_gv_device(source->camera_);
   source->timeoutSeconds_ = options.frameTimeoutSeconds;
   if (!source->configure(options, error)) return nullptr;
+  source->controls_.publish(readAravisControls(source->camera_));
   if (!source->startStream(std::max(2, options.buffers), error)) return nullptr;
   return source;
 }
@@ -260,6 +262,13 @@ std::string AravisSource::statistics() const {
 ReadStatus AravisSource::read(Frame* frame) {
   frame->image.release();
   if (controlLost_) return fail("camera lost (control channel lost: unplugged or powered off)");
+  if (controls_.pending()) {
+    for (const auto& [name, value] : controls_.takeRequests()) {
+      const std::string problem = setAravisControl(camera_, name, value);
+      if (!problem.empty()) controls_.reportProblem(name + ": " + problem);
+    }
+    controls_.publish(readAravisControls(camera_));
+  }
   std::string why;
   if (!acquiring_ && !startAcquisition(&why)) return fail(why);
   ArvBuffer* buffer = arv_stream_timeout_pop_buffer(stream_, 500 * 1000);

@@ -33,6 +33,7 @@ class AravisSource : public FrameSource {
   ReadStatus read(Frame* frame) override;
   bool live() const override { return true; }
   double fps() const override { return fps_; }
+  CameraControls* cameraControls() override { return &controls_; }
 
   AravisStreamStats streamStats() const;
   std::string statistics() const override;
@@ -58,6 +59,7 @@ class AravisSource : public FrameSource {
   uint64_t lastId_ = 0;
   uint64_t lastTimestampNs_ = 0;
   std::chrono::steady_clock::time_point lastFrameAt_;
+  CameraControls controls_;
 };
 
 // One camera Aravis sees.

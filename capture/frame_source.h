@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "capture/camera_controls.h"
 #include "capture/frame.h"
 
 namespace dockring {
@@ -55,6 +56,10 @@ class FrameSource {
 
   // The source's own transfer counters as one line ("completed 120, failures 0"), or "".
   virtual std::string statistics() const { return ""; }
+
+  // The settings the camera offers while it runs, or null (files, folders, the simulator).
+  // The source applies requests made there before its next frame.
+  virtual CameraControls* cameraControls() { return nullptr; }
 
   // What went wrong, after read() returned Error, without the source's name.
   const std::string& error() const { return error_; }

@@ -30,9 +30,18 @@ ReconnectingSource::ReconnectingSource(std::unique_ptr<FrameSource> first, Opene
   if (source_) notes_ = source_->notes();
 }
 
+void ReconnectingSource::relayControls() {
+  CameraControls* inner = source_->cameraControls();
+  if (inner == nullptr) return;
+  for (const auto& [name, value] : controls_.takeRequests()) inner->request(name, value);
+  for (std::string& problem : inner->takeProblems()) controls_.reportProblem(std::move(problem));
+}
+
 ReadStatus ReconnectingSource::read(Frame* frame) {
   if (!source_) return waitForCamera(frame);
+  relayControls();
   const ReadStatus status = source_->read(frame);
+  if (CameraControls* inner = source_->cameraControls()) controls_.publish(inner->list());
   if (status != ReadStatus::Error) return status;
   lostReason_ = source_->error();
   lastStatistics_ = source_->statistics();

@@ -29,11 +29,15 @@ class ReconnectingSource : public FrameSource {
   bool live() const override { return true; }
   double fps() const override { return fps_; }
   std::string statistics() const override;
+  // The camera's controls, kept across reconnections (requests wait for the camera's return).
+  CameraControls* cameraControls() override { return &controls_; }
 
   int reconnections() const { return reconnections_; }
 
  private:
   ReadStatus waitForCamera(Frame* frame);
+  // Hands requests to the camera and its refusals back.
+  void relayControls();
 
   std::unique_ptr<FrameSource> source_;
   Opener reopen_;
@@ -44,6 +48,7 @@ class ReconnectingSource : public FrameSource {
   std::string lostReason_, lastStatistics_;
   std::chrono::steady_clock::time_point lostAt_, lastTry_;
   int reconnections_ = 0;
+  CameraControls controls_;
 };
 
 }  // namespace dockring

@@ -67,6 +67,28 @@ std::vector<std::string> listV4l2Controls(V4l2Device& device, int fd) {
   return keys;
 }
 
+std::vector<CameraControl> readV4l2Controls(V4l2Device& device, int fd) {
+  std::vector<CameraControl> controls;
+  forEachControl(device, fd, [&](const v4l2_queryctrl& q) {
+    const bool onOff = q.type == V4L2_CTRL_TYPE_BOOLEAN;
+    if (!onOff && q.type != V4L2_CTRL_TYPE_INTEGER && q.type != V4L2_CTRL_TYPE_MENU) return false;
+    if (q.flags & V4L2_CTRL_FLAG_READ_ONLY) return false;
+    v4l2_control c{};
+    c.id = q.id;
+    if (xioctl(device, fd, VIDIOC_G_CTRL, &c) < 0) return false;
+    CameraControl control;
+    control.name = v4l2ControlKey(reinterpret_cast<const char*>(q.name));
+    control.minimum = q.minimum;
+    control.maximum = q.maximum;
+    control.step = q.step > 0 ? q.step : 1;
+    control.value = c.value;
+    control.onOff = onOff;
+    controls.push_back(control);
+    return false;
+  });
+  return controls;
+}
+
 std::string setV4l2Control(V4l2Device& device, int fd, const std::string& name,
                            const std::string& value) {
   long v = 0;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "capture/camera_controls.h"
 #include "capture/v4l2_device.h"
 
 namespace dockring {
@@ -20,5 +21,9 @@ std::string setV4l2Control(V4l2Device& device, int fd, const std::string& name,
 
 // The keys of every control the device offers.
 std::vector<std::string> listV4l2Controls(V4l2Device& device, int fd);
+
+// Every integer, boolean and menu control the device offers (the others cannot be turned),
+// with its range and current value.
+std::vector<CameraControl> readV4l2Controls(V4l2Device& device, int fd);
 
 }  // namespace dockring

@@ -83,6 +83,7 @@ std::unique_ptr<V4l2Source> V4l2Source::open(const std::string& path, const Sour
   }
   if (!source->negotiate(options, error)) return nullptr;
   if (!source->applyControls(options, error)) return nullptr;
+  source->controls_.publish(readV4l2Controls(*source->device_, source->fd_));
   source->convert_ =
       v4lconvert_create_with_dev_ops(source->fd_, source->device_.get(), &kConvertOps);
   if (source->convert_ == nullptr) {
@@ -255,8 +256,18 @@ bool V4l2Source::convert(const uint8_t* data, size_t size, cv::Mat* out, std::st
   return true;
 }
 
+void V4l2Source::applyControlRequests() {
+  for (const auto& [name, value] : controls_.takeRequests()) {
+    const std::string problem =
+        setV4l2Control(*device_, fd_, name, std::to_string(std::lround(value)));
+    if (!problem.empty()) controls_.reportProblem(name + ": " + problem);
+  }
+  controls_.publish(readV4l2Controls(*device_, fd_));
+}
+
 ReadStatus V4l2Source::read(Frame* frame) {
   frame->image.release();
+  if (controls_.pending()) applyControlRequests();
   const auto lost = [&](int e) {
     return fail(e == ENODEV || e == EIO || e == ENXIO
                     ? "device lost (" + errnoText(e) + ": unplugged?)"

@@ -25,6 +25,7 @@ class V4l2Source : public FrameSource {
   ReadStatus read(Frame* frame) override;
   bool live() const override { return true; }
   double fps() const override { return fps_; }
+  CameraControls* cameraControls() override { return &controls_; }
 
   // The format being streamed.
   const V4l2Mode& mode() const { return mode_; }
@@ -35,6 +36,8 @@ class V4l2Source : public FrameSource {
   bool applyControls(const SourceOptions& options, std::string* error);
   bool startStreaming(int buffers, std::string* error);
   bool convert(const uint8_t* data, size_t size, cv::Mat* out, std::string* error);
+  // Sets what was asked through controls_ and publishes the device's controls anew.
+  void applyControlRequests();
 
   struct Mapped {
     void* start = nullptr;
@@ -53,6 +56,7 @@ class V4l2Source : public FrameSource {
   bool haveLastSequence_ = false;
   uint32_t lastSequence_ = 0;
   std::chrono::steady_clock::time_point lastFrameAt_;
+  CameraControls controls_;
 };
 
 // One V4L2 device and its modes, for `dockring devices`.

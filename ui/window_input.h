@@ -1,6 +1,11 @@
 // What the operator's keys do to the display, apart from any window or GL code.
 #pragma once
 
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "detector/detector.h"
 #include "ui/overlay.h"
 
@@ -31,6 +36,10 @@ struct DisplayControls {
   DetectorThresholds thresholds;
   bool thresholdsChanged = false;
   bool saveConfig = false;
+  // Camera settings the operator moved (name, value), consumed by the caller; and the values
+  // being dragged or typed, shown instead of the camera's until the control is let go.
+  std::vector<std::pair<std::string, double>> cameraRequests;
+  std::map<std::string, double> cameraEdits;
 };
 
 // Keys (GLFW key codes, which are ASCII for these): space pause/resume, '.' step when paused,

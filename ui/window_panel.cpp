@@ -175,6 +175,44 @@ void drawDetector(DisplayControls* c, std::vector<WidgetRect>* widgets) {
   note("save_config", widgets);
 }
 
+// A switch as a checkbox, the rest as sliders over the camera's range; a change is asked for at
+// once (dragging turns the camera live), the camera's own value shown again once let go.
+void cameraControl(const PanelCameraControl& cc, DisplayControls* c,
+                   std::vector<WidgetRect>* widgets) {
+  const auto edit = c->cameraEdits.find(cc.name);
+  double value = edit != c->cameraEdits.end() ? edit->second : cc.value;
+  bool changed = false;
+  if (cc.onOff) {
+    bool on = value != 0;
+    changed = ImGui::Checkbox(cc.name.c_str(), &on);
+    value = on ? 1 : 0;
+  } else {
+    ImGui::SetNextItemWidth(200);
+    const bool whole = cc.step >= 1;
+    // Exposure spans decades (10 us to 10 s): a linear slider could not set the short ones.
+    const bool decades = cc.minimum > 0 && cc.maximum / cc.minimum > 100;
+    changed = ImGui::SliderScalar(
+        cc.name.c_str(), ImGuiDataType_Double, &value, &cc.minimum, &cc.maximum,
+        whole ? "%.0f" : "%.1f",
+        ImGuiSliderFlags_AlwaysClamp | (decades ? ImGuiSliderFlags_Logarithmic : 0));
+    if (whole) value = std::round(value);
+  }
+  note(("camera:" + cc.name).c_str(), widgets);
+  if (changed) {
+    c->cameraEdits[cc.name] = value;
+    c->cameraRequests.emplace_back(cc.name, value);
+  } else if (!ImGui::IsItemActive()) {
+    c->cameraEdits.erase(cc.name);
+  }
+}
+
+void drawCamera(const PanelView& v, DisplayControls* c, std::vector<WidgetRect>* widgets) {
+  if (v.camera.empty()) return;
+  if (!ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  for (const PanelCameraControl& cc : v.camera) cameraControl(cc, c, widgets);
+  ImGui::TextDisabled("ctrl+click a slider to type a value");
+}
+
 void drawKeys() {
   if (!ImGui::CollapsingHeader("Keys")) return;
   ImGui::TextUnformatted(
@@ -199,6 +237,7 @@ void drawPanel(const PanelView& view, float windowWidth, float windowHeight,
   drawPlayback(view, controls, widgets);
   drawRing(view, widgets);
   drawDetector(controls, widgets);
+  drawCamera(view, controls, widgets);
   drawPlots(view);
   drawSource(view);
   drawKeys();

@@ -32,6 +32,13 @@ struct PanelHistory {
   double seconds = 0;  // the span the vectors cover
 };
 
+// A camera setting as the source reports it (capture's CameraControl, which ui does not see).
+struct PanelCameraControl {
+  std::string name;
+  double minimum = 0, maximum = 0, step = 1, value = 0;
+  bool onOff = false;
+};
+
 // What the panel shows for the frame on screen.
 struct PanelView {
   LockState lock = LockState::Searching;
@@ -52,6 +59,7 @@ struct PanelView {
   // The pose, with a camera file.
   bool hasPose = false;
   double rangeM = 0, tiltDeg = 0, bearingXDeg = 0, bearingYDeg = 0;
+  std::vector<PanelCameraControl> camera;  // empty: the source offers none
   std::string recording;   // the file being recorded, empty when none
   std::string lastSaved;   // what the last snapshot or config save wrote
   PanelHistory history;

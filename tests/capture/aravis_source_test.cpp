@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <thread>
 
 #include <catch2/catch.hpp>
@@ -124,6 +125,34 @@ TEST_CASE("Aravis' in-process fake camera streams a drawn ring that the detector
   CHECK(found == 6);
   CHECK(source->streamStats().completed >= 8);
   CHECK(source->streamStats().failures == 0);
+}
+
+TEST_CASE("Aravis controls listed with bounds; a change asked between frames is read back",
+          "[aravis][controls]") {
+  std::string error;
+  auto source = AravisSource::open("Fake_1", {}, &error);
+  REQUIRE(source);
+  CameraControls* controls = source->cameraControls();
+  REQUIRE(controls != nullptr);
+  const std::vector<CameraControl> listed = controls->list();
+  const auto exposure = std::find_if(listed.begin(), listed.end(),
+                                     [](const CameraControl& c) { return c.name == "ExposureTime"; });
+  REQUIRE(exposure != listed.end());
+  CHECK(exposure->maximum > exposure->minimum);
+  const double wanted = std::min(exposure->maximum, exposure->minimum + 1234);
+  CHECK(arv_camera_get_exposure_time(source->camera(), nullptr) != Approx(wanted));
+  std::thread([&] {
+    controls->request("ExposureTime", wanted);
+    controls->request("Gain", 1e9);  // beyond the bounds
+  }).join();
+  Frame f;
+  REQUIRE(source->read(&f) == ReadStatus::Frame);
+  CHECK(arv_camera_get_exposure_time(source->camera(), nullptr) == Approx(wanted));
+  for (const CameraControl& c : controls->list())
+    if (c.name == "ExposureTime") CHECK(c.value == Approx(wanted));
+  const std::vector<std::string> problems = controls->takeProblems();
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].rfind("Gain: out of range", 0) == 0);
 }
 
 TEST_CASE("an unknown Aravis camera is a clear error", "[aravis]") {

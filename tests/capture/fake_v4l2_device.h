@@ -48,6 +48,7 @@ class FakeV4l2Device : public V4l2Device {
   std::deque<FakeEvent> script;
   // What the code under test did.
   int queued = 0, dequeued = 0, streamOns = 0, streamOffs = 0;
+  std::vector<std::pair<uint32_t, int32_t>> setCalls;  // every VIDIOC_S_CTRL: id, value
   // Counted outside the device, which its owner deletes on close.
   struct Teardown {
     int closes = 0, unmaps = 0;
@@ -235,7 +236,7 @@ inline int FakeV4l2Device::ioctl(int, unsigned long request, void* arg) {
       auto* c = static_cast<v4l2_control*>(arg);
       for (FakeControl& fc : controls) {
         if (fc.id != c->id) continue;
-        if (request == VIDIOC_S_CTRL) fc.value = c->value;
+        if (request == VIDIOC_S_CTRL) fc.value = c->value, setCalls.emplace_back(c->id, c->value);
         c->value = fc.value;
         return 0;
       }

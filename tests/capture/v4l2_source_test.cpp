@@ -1,5 +1,7 @@
 #include "capture/v4l2_source.h"
 
+#include <thread>
+
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -210,6 +212,42 @@ TEST_CASE("controls are set by name, and unknown or out-of-range ones refused", 
   o.controls = {{"gain", "1000"}};
   CHECK_FALSE(V4l2Source::open("/dev/video0", o, yuyvCamera(), &error));
   CHECK(error == "control gain=1000: out of range [0, 100]");
+}
+
+TEST_CASE("camera controls listed with ranges and values, set from another thread between frames",
+          "[v4l2][controls]") {
+  auto device = yuyvCamera();
+  FakeV4l2Device* fake = device.get();
+  const cv::Mat picture = testPicture(640, 480);
+  for (uint32_t s = 0; s < 3; ++s) fake->script.push_back({FakeEvent::Frame, s, yuyvOf(picture)});
+  std::string error;
+  auto source = V4l2Source::open("/dev/video0", {}, std::move(device), &error);
+  REQUIRE(source);
+  CameraControls* controls = source->cameraControls();
+  REQUIRE(controls != nullptr);
+  const std::vector<CameraControl> listed = controls->list();
+  REQUIRE(listed.size() == 4);
+  CHECK(listed[3].name == "exposure_time_absolute");
+  CHECK(listed[3].minimum == 1);
+  CHECK(listed[3].maximum == 5000);
+  CHECK(listed[3].value == 100);
+
+  // Asked from another thread; the device sees nothing until the next read.
+  const size_t callsBefore = fake->setCalls.size();
+  std::thread([&] {
+    controls->request("exposure_time_absolute", 250);
+    controls->request("gain", 1000);  // out of range: refused, said once
+  }).join();
+  CHECK(fake->setCalls.size() == callsBefore);
+  Frame f;
+  REQUIRE(source->read(&f) == ReadStatus::Frame);
+  REQUIRE(fake->setCalls.size() == callsBefore + 1);
+  CHECK(fake->setCalls.back() == std::make_pair(uint32_t(V4L2_CID_EXPOSURE_ABSOLUTE), 250));
+  CHECK(controls->list()[3].value == 250);
+  const std::vector<std::string> problems = controls->takeProblems();
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0] == "gain: out of range [0, 100]");
+  CHECK(controls->takeProblems().empty());
 }
 
 TEST_CASE("fourcc codes read and print both ways", "[v4l2]") {

@@ -13,4 +13,7 @@ target_link_libraries(ui_tests PRIVATE dockring_ui dockring_synth Catch2::Catch2
 target_include_directories(ui_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ui_tests PRIVATE DOCKRING_BINARY="$<TARGET_FILE:dockring>")
 add_dependencies(ui_tests dockring)
+if(ARAVIS_FOUND)
+  target_compile_definitions(ui_tests PRIVATE DOCKRING_TEST_ARAVIS)
+endif()
 catch_discover_tests(ui_tests)

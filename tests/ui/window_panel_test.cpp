@@ -190,4 +190,53 @@ TEST_CASE("the panel shows the frame's ring and state and its controls act", "[w
   CHECK(run.wait(5s) == 0);
 }
 
+#ifdef DOCKRING_TEST_ARAVIS
+TEST_CASE("moving the panel's exposure control sets the GigE camera's exposure",
+          "[window][panel][aravis]") {
+  test::TestDisplay display;
+  fs::remove_all(kDir);
+  fs::create_directories(kDir);
+  const std::string serial = "PANEL" + std::to_string(getpid());
+  test::ChildProcess camera({"arv-fake-gv-camera-0.8", "-i", "127.0.0.1", "-s", serial},
+                            "/dev/null", "/dev/null");
+  REQUIRE(camera.started());
+  const std::string id = "Aravis-Fake-" + serial;
+  // arv-tool reads the camera's register as a second client: the camera's own value.
+  const auto exposure = [&] {
+    const std::string out =
+        commandOutput("arv-tool-0.8 -n " + id + " control ExposureTimeAbs 2>/dev/null");
+    const size_t at = out.find("= ");
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 2));
+  };
+  for (int i = 0; i < 50 && exposure() < 0; ++i) std::this_thread::sleep_for(100ms);
+  REQUIRE(exposure() == Approx(10000));
+  const fs::path widgets = kDir / "widgets.txt", detections = kDir / "gige.jsonl";
+  test::ChildProcess run({DOCKRING_BINARY, "run", "--quiet", "--source", "aravis:" + id,
+                          "--sink", "window", "--detections", detections.string()},
+                         (kDir / "run.out").string(), (kDir / "run.err").string(),
+                         {"DISPLAY=" + display.name(), "DOCKRING_WIDGET_MAP=" + widgets.string()});
+  REQUIRE(run.started());
+  for (int i = 0; i < 100 && lineCount(detections) < 5; ++i) std::this_thread::sleep_for(100ms);
+  REQUIRE(lineCount(detections) >= 5);
+  const WidgetMap map = readWidgets(widgets);
+  REQUIRE(map.count("camera:ExposureTime") == 1);
+  const cv::Point origin = windowOrigin(display.name());
+  // Ctrl+click turns the slider into a field; the value typed is set as typed, Enter ends it.
+  const cv::Rect slider = map.at("camera:ExposureTime") + origin;
+  const cv::Point at = (slider.tl() + slider.br()) / 2;
+  std::system(("DISPLAY=" + display.name() + " sh -c 'xdotool mousemove --sync " +
+               std::to_string(at.x) + " " + std::to_string(at.y) +
+               "; xdotool keydown ctrl; sleep 0.3; xdotool click 1; sleep 0.3; xdotool keyup ctrl;"
+               " sleep 0.3; xdotool key --clearmodifiers ctrl+a; xdotool type --delay 80 2500;"
+               " xdotool keydown Return; sleep 0.3; xdotool keyup Return' 2>/dev/null")
+                  .c_str());
+  double now = -1;
+  for (int i = 0; i < 30 && (now = exposure()) != 2500; ++i) std::this_thread::sleep_for(100ms);
+  INFO(test::readFile(kDir / "run.err"));
+  CHECK(now == Approx(2500));
+  test::sendKey(display.name(), "q");
+  CHECK(run.wait(5s) == 0);
+}
+#endif
+
 }  // namespace dockring
