@@ -113,15 +113,28 @@ void plot(const char* label, const std::vector<float>& values, const char* overl
                    FLT_MAX, ImVec2(kPanelWidth - 100, 34));
 }
 
+// One column per frame, oldest left: green where the ring was found, red where not.
+void foundStrip(const std::vector<float>& found) {
+  const ImVec2 size(kPanelWidth - 100, 14);
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float column = size.x / static_cast<float>(found.size());
+  for (size_t i = 0; i < found.size(); ++i) {
+    const float x0 = at.x + column * static_cast<float>(i);
+    draw->AddRectFilled(ImVec2(x0, at.y), ImVec2(x0 + std::max(column, 1.f), at.y + size.y),
+                        found[i] > 0 ? IM_COL32(30, 190, 50, 255) : IM_COL32(215, 30, 25, 255));
+  }
+  ImGui::Dummy(size);
+  ImGui::SameLine();
+  ImGui::TextUnformatted("found");
+}
+
 void drawPlots(const PanelView& v) {
   char title[64];
   std::snprintf(title, sizeof title, "Last %.0f s", v.history.seconds);
   if (!ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
   const PanelHistory& h = v.history;
-  if (!h.found.empty()) {
-    ImGui::PlotHistogram("found", h.found.data(), static_cast<int>(h.found.size()), 0, nullptr,
-                         0.f, 1.f, ImVec2(kPanelWidth - 100, 14));
-  }
+  if (!h.found.empty()) foundStrip(h.found);
   plot("x", h.centreX, nullptr);
   plot("y", h.centreY, nullptr);
   plot(h.sizeIsRange ? "range" : "size", h.size, nullptr);
