@@ -96,7 +96,7 @@ void addRunOptions(CLI::App* run, dockring::RunArgs* a) {
   run->add_flag("--all-arcs", a->allArcs, "Draw every arc, coloured by quadrant");
   run->add_flag("--no-hud", a->noHud, "No text lines on the frames");
   run->add_flag("--no-panel", a->noPanel, "The window starts without its panel (key p shows it)");
-  run->add_option("--snapshot-dir", a->snapshotDir, 
+  run->add_option("--snapshot-dir", a->snapshotDir,
                   "Window key s writes PNGs here; the panel's Save config, dockring_config.json");
   run->add_option("--record-dir", a->recordDir, "Window key r records MP4s here");
 }

@@ -221,7 +221,8 @@ PanelView RenderSession::panelView() const {
 
 void RenderSession::applyCameraRequests(DisplayControls* controls) {
   if (options_.camera) {
-    for (const auto& [name, value] : controls->cameraRequests) options_.camera->request(name, value);
+    for (const auto& [name, value] : controls->cameraRequests)
+      options_.camera->request(name, value);
     for (const std::string& problem : options_.camera->takeProblems())
       std::fprintf(stderr, "camera: %s\n", problem.c_str());
   }
@@ -276,8 +277,7 @@ bool RenderSession::handleRequests(const FrameResult& r) {
     const std::string path = (fs::path(options_.snapshotDir) / name).string();
     const bool written = writeImageFile(path, annotated_);
     if (written) lastSaved_ = path;
-    std::fprintf(stderr, "%s %s\n", written ? "snapshot:" : "cannot write snapshot",
-                 path.c_str());
+    std::fprintf(stderr, "%s %s\n", written ? "snapshot:" : "cannot write snapshot", path.c_str());
   }
   if (controls.toggleRecord) {
     controls.toggleRecord = false;

@@ -4,8 +4,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -144,8 +144,7 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
   pipeline.liveDetector = &liveDetector;
   render.liveDetector = &liveDetector;
   render.coastFrames = pipeline.tracking.coastFrames;
-  render.configPath =
-      (std::filesystem::path(args.snapshotDir) / "dockring_config.json").string();
+  render.configPath = (std::filesystem::path(args.snapshotDir) / "dockring_config.json").string();
   // For scripts that click the panel (the window test): where each control lies.
   if (const char* map = std::getenv("DOCKRING_WIDGET_MAP")) render.widgetMapPath = map;
   for (std::string spec : args.sinks) {

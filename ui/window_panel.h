@@ -60,8 +60,8 @@ struct PanelView {
   bool hasPose = false;
   double rangeM = 0, tiltDeg = 0, bearingXDeg = 0, bearingYDeg = 0;
   std::vector<PanelCameraControl> camera;  // empty: the source offers none
-  std::string recording;   // the file being recorded, empty when none
-  std::string lastSaved;   // what the last snapshot or config save wrote
+  std::string recording;                   // the file being recorded, empty when none
+  std::string lastSaved;                   // what the last snapshot or config save wrote
   PanelHistory history;
 };
 

@@ -113,8 +113,7 @@ void WindowSink::draw() {
   const float viewWidth = controls_.panel ? std::max(0.f, width - kPanelWidth) : float(width);
   if (shownSize_.area() > 0 && viewWidth > 0 && height > 0) {
     // Letterbox: the largest rectangle of the frame's aspect that fits beside the panel.
-    const float scale =
-        std::min(viewWidth / shownSize_.width, float(height) / shownSize_.height);
+    const float scale = std::min(viewWidth / shownSize_.width, float(height) / shownSize_.height);
     const float w = shownSize_.width * scale, h = shownSize_.height * scale;
     const ImVec2 origin((viewWidth - w) / 2, (height - h) / 2);
     ImGui::GetBackgroundDrawList()->AddImage(

@@ -7,6 +7,7 @@ add_executable(app_tests
   detect_command_test.cpp
   eval_command_test.cpp
   output_faults_test.cpp
+  panel_feed_test.cpp
   pipeline_test.cpp
   render_session_test.cpp
   run_command_test.cpp

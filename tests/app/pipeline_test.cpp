@@ -1,5 +1,6 @@
 #include "app/pipeline.h"
 
+#include <algorithm>
 #include <thread>
 
 #include <catch2/catch.hpp>
@@ -152,6 +153,32 @@ TEST_CASE("stats come once a second on the caller's thread", "[pipeline]") {
   REQUIRE(stats.size() == 2);
   CHECK(stats[0].fpsIn > 50);
   CHECK(stats[0].fpsProcessed > 0);
+}
+
+TEST_CASE("detector options set during a run are taken from the worker's next frame",
+          "[pipeline]") {
+  ScriptedSource source(60, false, {});
+  PipelineOptions options;
+  options.track = false;  // every frame a full detection, which T_d governs
+  LiveDetectorOptions live;
+  options.liveDetector = &live;
+  std::vector<bool> found;
+  runPipeline(source, options, [&](const FrameResult& r) {
+    found.push_back(!r.detection.ellipses.empty());
+    if (r.index == 10) {
+      DetectorOptions strict;
+      strict.validation.inlierDistance = 0.01;  // no arc point is an inlier
+      live.set(strict);
+    }
+    return true;
+  });
+  REQUIRE(found.size() == 60);
+  // Found up to the change and a few frames the worker had done ahead of the consumer, never
+  // after.
+  const size_t firstMiss = std::find(found.begin(), found.end(), false) - found.begin();
+  CHECK(firstMiss > 10);
+  CHECK(firstMiss < 20);
+  CHECK(std::find(found.begin() + firstMiss, found.end(), true) == found.end());
 }
 
 }  // namespace dockring

@@ -5,11 +5,11 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
 #include <thread>
 
 #include <catch2/catch.hpp>
@@ -135,8 +135,9 @@ TEST_CASE("Aravis controls listed with bounds; a change asked between frames is 
   CameraControls* controls = source->cameraControls();
   REQUIRE(controls != nullptr);
   const std::vector<CameraControl> listed = controls->list();
-  const auto exposure = std::find_if(listed.begin(), listed.end(),
-                                     [](const CameraControl& c) { return c.name == "ExposureTime"; });
+  const auto exposure = std::find_if(listed.begin(), listed.end(), [](const CameraControl& c) {
+    return c.name == "ExposureTime";
+  });
   REQUIRE(exposure != listed.end());
   CHECK(exposure->maximum > exposure->minimum);
   const double wanted = std::min(exposure->maximum, exposure->minimum + 1234);

@@ -37,7 +37,8 @@ WidgetMap readWidgets(const fs::path& path) {
   std::ifstream in(path);
   std::string name;
   float x, y, w, h;
-  while (in >> name >> x >> y >> w >> h) map[name] = cv::Rect(cvRound(x), cvRound(y), cvRound(w), cvRound(h));
+  while (in >> name >> x >> y >> w >> h)
+    map[name] = cv::Rect(cvRound(x), cvRound(y), cvRound(w), cvRound(h));
   return map;
 }
 
@@ -107,8 +108,8 @@ TEST_CASE("the panel shows the frame's ring and state and its controls act", "[w
   const fs::path detections = kDir / "panel.jsonl", widgets = kDir / "widgets.txt";
   test::ChildProcess run({DOCKRING_BINARY, "run", "--quiet", "--no-track", "--source",
                           "images:" + (kDir / "frames").string(), "--realtime", "--fps", "15",
-                          "--sink", "window", "--detections", detections.string(),
-                          "--snapshot-dir", kDir.string(), "--record-dir", kDir.string()},
+                          "--sink", "window", "--detections", detections.string(), "--snapshot-dir",
+                          kDir.string(), "--record-dir", kDir.string()},
                          (kDir / "run.out").string(), (kDir / "run.err").string(),
                          {"DISPLAY=" + display.name(), "DOCKRING_WIDGET_MAP=" + widgets.string()});
   REQUIRE(run.started());
@@ -179,7 +180,8 @@ TEST_CASE("the panel shows the frame's ring and state and its controls act", "[w
   click(display.name(), origin, map.at("save_config"));
   INFO(test::readFile(kDir / "run.err"));
   REQUIRE(fs::exists(kDir / "dockring_config.json"));
-  const nlohmann::json config = nlohmann::json::parse(test::readFile(kDir / "dockring_config.json"));
+  const nlohmann::json config =
+      nlohmann::json::parse(test::readFile(kDir / "dockring_config.json"));
   CHECK(config["validation"]["inlier_distance"].get<double>() == Approx(0.01));
 
   // Hide the panel: the map then holds only the button that shows it again.
@@ -211,8 +213,8 @@ TEST_CASE("moving the panel's exposure control sets the GigE camera's exposure",
   for (int i = 0; i < 50 && exposure() < 0; ++i) std::this_thread::sleep_for(100ms);
   REQUIRE(exposure() == Approx(10000));
   const fs::path widgets = kDir / "widgets.txt", detections = kDir / "gige.jsonl";
-  test::ChildProcess run({DOCKRING_BINARY, "run", "--quiet", "--source", "aravis:" + id,
-                          "--sink", "window", "--detections", detections.string()},
+  test::ChildProcess run({DOCKRING_BINARY, "run", "--quiet", "--source", "aravis:" + id, "--sink",
+                          "window", "--detections", detections.string()},
                          (kDir / "run.out").string(), (kDir / "run.err").string(),
                          {"DISPLAY=" + display.name(), "DOCKRING_WIDGET_MAP=" + widgets.string()});
   REQUIRE(run.started());

@@ -110,9 +110,13 @@ TEST_CASE("the window shows the frame with its ellipse, and the keys act", "[win
   test::sendKey(display.name(), "period");  // step: exactly one
   CHECK(lineCount(detections) == paused + 1);
   test::sendKey(display.name(), "o");  // overlay off, redrawn while paused
-  CHECK(greenAlong(test::screenshot(display.name(), kDir / "shot.png"), *f.truth, {640, 480}).first < 0.1);
+  CHECK(
+      greenAlong(test::screenshot(display.name(), kDir / "shot.png"), *f.truth, {640, 480}).first <
+      0.1);
   test::sendKey(display.name(), "o");
-  CHECK(greenAlong(test::screenshot(display.name(), kDir / "shot.png"), *f.truth, {640, 480}).first > 0.9);
+  CHECK(
+      greenAlong(test::screenshot(display.name(), kDir / "shot.png"), *f.truth, {640, 480}).first >
+      0.9);
   test::sendKey(display.name(), "space");  // resume
   std::this_thread::sleep_for(500ms);
   CHECK(lineCount(detections) > paused + 2);
