@@ -212,6 +212,7 @@ bool RenderSession::present(const FrameResult& r) {
 
 PanelView RenderSession::panelView() const {
   PanelView view = panelFeed_->view(recording_ ? recording_->describe() : "", lastSaved_);
+  view.sourceNotes = options_.sourceNotes;
   if (options_.camera) {
     for (const CameraControl& c : options_.camera->list())
       view.camera.push_back({c.name, c.minimum, c.maximum, c.step, c.value, c.onOff});

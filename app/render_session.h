@@ -28,6 +28,7 @@ struct RenderOptions {
   std::string snapshotDir = ".";  // where 's' writes PNGs
   std::string recordDir = ".";    // where 'r' starts MP4s
   std::string sourceName;         // for the HUD and the panel
+  std::vector<std::string> sourceNotes;  // the source's own (mode chosen), for the panel
   // The window's panel: shown at the start, the detector options its thresholds start from and
   // are handed to (null: the thresholds are not offered), where "save config" writes, the
   // tracker's coast length (misses shown as COASTING), and the widget map for scripts.

@@ -178,6 +178,7 @@ int runRun(const RunArgs& args, const std::atomic<bool>* stop, std::ostream& out
   render.fps = source->fps() > 0 ? source->fps() : 30.0;
   render.paceWindow = !source->live();
   render.camera = source->cameraControls();
+  render.sourceNotes = source->notes();
   std::unique_ptr<RenderSession> session = RenderSession::open(render, &error);
   if (!session) {
     err << "dockring run: " << error << "\n";

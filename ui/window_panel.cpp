@@ -72,6 +72,7 @@ void drawLamp(const PanelView& v, std::vector<WidgetRect>* widgets) {
 void drawSource(const PanelView& v) {
   if (!ImGui::CollapsingHeader("Source", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::TextWrapped("%s", v.source.c_str());
+  for (const std::string& line : v.sourceNotes) ImGui::TextWrapped("%s", line.c_str());
   ImGui::Text("%dx%d %s  clock %s", v.width, v.height, v.format.c_str(), v.clock.c_str());
   ImGui::Text("fps in %.1f  processed %.1f", v.fpsIn, v.fpsProcessed);
   ImGui::Text("dropped %lld source / %lld pipeline", static_cast<long long>(v.droppedSource),

@@ -46,6 +46,7 @@ struct PanelView {
   std::string search;            // "profile" (normals), "window" or "full"
   // The source.
   std::string source, format, clock;
+  std::vector<std::string> sourceNotes;  // what the source decided opening ("640x480 YUYV ...")
   int width = 0, height = 0;
   double fpsIn = 0, fpsProcessed = 0;
   int64_t droppedSource = 0, droppedPipeline = 0;
