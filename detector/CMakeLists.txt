@@ -2,6 +2,7 @@
 add_library(dockring_detector
   arcs.cpp
   concentric.cpp
+  coarse_search.cpp
   detector.cpp
   edges.cpp
   ellipse_fit.cpp

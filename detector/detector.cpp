@@ -68,7 +68,7 @@ std::string DetectorOptions::Check() const {
   for (const std::string& problem :
        {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
         selection.Check(), refinement.Check(), visible.Check(), secondLook.Check(),
-        concentric.Check(), all.Check()}) {
+        concentric.Check(), all.Check(), coarse.Check()}) {
     if (!problem.empty()) return problem;
   }
   return "";
@@ -128,6 +128,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   if (const std::string reason = oversizeReason(image.size()); !reason.empty()) {
     throw std::length_error("frame too large (" + reason + ")");
   }
+  if (mode == DetectMode::Ring && detectCoarse(image, out)) return;
   mode_ = mode;
   ArcOptions arcOptions = options_.arcs;
   arcOptions.keepBrightInside = arcOptions.keepBrightInside && mode == DetectMode::All;

@@ -3,6 +3,7 @@
 // from frame to frame.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "detector/edges.h"
 #include "detector/ellipse_fit.h"
 #include "detector/grouping.h"
+#include "detector/profile_search.h"
 #include "detector/refinement.h"
 #include "detector/selection.h"
 #include "detector/validation.h"
@@ -82,6 +84,26 @@ struct AllModeOptions {
   std::string Check() const;
 };
 
+// Ring mode on large frames (5-12 MP cameras): the frame averaged down by the smallest power of
+// two that brings it to at most maxPixels, the ring found there by the whole method, then
+// refitted at full resolution along its normals (the tracker's search, about the scaled-up
+// ellipse). Costs a fraction of a full-resolution pass; a ring whose semi-major axis is under
+// the factor times selection.minRingSemiAxis cannot be seen at the reduced scale.
+struct CoarseOptions {
+  bool enabled = true;
+  // Frames of more pixels than this are reduced (2448x2048, 5 MP, by 2 to 1.25 MP; 4096x3000,
+  // 12 MP, by 2 to 3.1 MP: a factor of 4 there lost the smallest rings of the approach).
+  int maxPixels = 3200000;
+  // When the reduced frame shows no ring, search the full frame at full resolution too: small
+  // rings are found, at the full cost on every frame without a ring.
+  bool fullResolutionFallback = false;
+  // The refit at full resolution; a ring whose refit fails (partly hidden) keeps the reduced
+  // scale's ellipse, scaled up.
+  ProfileSearchOptions profile;
+
+  std::string Check() const;
+};
+
 struct DetectorOptions {
   EdgeOptions edges;
   ArcOptions arcs;
@@ -94,6 +116,7 @@ struct DetectorOptions {
   SecondLookOptions secondLook;
   ConcentricOptions concentric;
   AllModeOptions all;
+  CoarseOptions coarse;
 
   // The first problem of any stage's options, or an empty string.
   std::string Check() const;
@@ -139,6 +162,9 @@ class EllipseDetector {
   // perimeter (all mode), or on the part in view with its gaps explained (ring mode).
   bool wholeSupported(const Ellipse& e, int count, DetectedEllipse* c);
   bool ringSupported(const Ellipse& e, int count, DetectedEllipse* c);
+  // Ring mode at a reduced scale, refitted at full resolution (CoarseOptions); false when the
+  // frame is small enough for the direct path.
+  bool detectCoarse(const cv::Mat& image, Detection* out);
   // Fits, validates and keeps one group of arcs; true when it became a candidate.
   bool evaluateGroup(const int* ids, int count, StageTimes* ms);
   void evaluateCandidates(StageTimes* ms);
@@ -160,6 +186,10 @@ class EllipseDetector {
   std::vector<uint8_t> sampleStates_;
   std::vector<int> magnitudeScratch_;
   std::vector<double> partnerScratch_;
+  // The coarse path: the reduced frame, its own detector (coarse off), the full-resolution refit.
+  cv::Mat reduced_;
+  std::unique_ptr<EllipseDetector> coarseDetector_;
+  ProfileScratch coarseProfile_;
 };
 
 }  // namespace dockring

@@ -1,6 +1,7 @@
 add_executable(detector_tests
   ../catch_main.cpp
   arcs_test.cpp
+  coarse_search_test.cpp
   detector_test.cpp
   edges_test.cpp
   ellipse_fit_test.cpp

@@ -1,0 +1,81 @@
+// The coarse-to-fine path of ring mode on large frames (CoarseOptions).
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "detector/detector.h"
+#include "tests/test_scenes.h"
+
+namespace dockring {
+
+namespace {
+
+const cv::Size k5MP(2448, 2048);
+
+double centreError(const Detection& d, const Ellipse& truth) {
+  if (d.ellipses.empty()) return 1e9;
+  return std::hypot(d.ellipses[0].ellipse.x - truth.x, d.ellipses[0].ellipse.y - truth.y);
+}
+
+DetectorOptions coarseOff() {
+  DetectorOptions o;
+  o.coarse.enabled = false;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("a 5 MP ring found at half scale is refitted at full resolution", "[coarse]") {
+  const Ellipse truth{1203.3, 987.6, 180.4, 131.2, 0.4};
+  const cv::Mat frame = test::ringScene(k5MP, truth, 3.0, 5);
+  EllipseDetector coarse, direct(coarseOff());
+  const Detection c = coarse.detect(frame, DetectMode::Ring);
+  const Detection d = direct.detect(frame, DetectMode::Ring);
+  REQUIRE(c.ellipses.size() == 1);
+  REQUIRE(d.ellipses.size() == 1);
+  // The full-resolution refit, not the half scale's ellipse doubled (off by about a pixel).
+  CHECK(centreError(c, truth) < 0.3);
+  CHECK(std::abs(c.ellipses[0].ellipse.a - truth.a) < 0.5);
+  CHECK(centreError(c, truth) <= centreError(d, truth) + 0.2);
+  // What is drawn lies on the ring in full-resolution coordinates.
+  const ArcSet& arcs = coarse.arcs();
+  REQUIRE(!arcs.points.empty());
+  int near = 0;
+  for (const cv::Point& p : arcs.points) {
+    const double dx = p.x - truth.x, dy = p.y - truth.y;
+    const double u = dx * std::cos(truth.angleRad) + dy * std::sin(truth.angleRad);
+    const double v = -dx * std::sin(truth.angleRad) + dy * std::cos(truth.angleRad);
+    near += std::abs(std::hypot(u / truth.a, v / truth.b) - 1) * truth.b < 2.5;
+  }
+  CHECK(near > 0.95 * arcs.points.size());
+}
+
+TEST_CASE("rings too small for the half scale: missed, unless the full-resolution fallback is on",
+          "[coarse]") {
+  // Semi-major axis 8 px: 4 at half scale, under selection.minRingSemiAxis (5).
+  const Ellipse truth{812.0, 640.0, 8.0, 7.0, 0.0};
+  const cv::Mat frame = test::ringScene(k5MP, truth, 1.0, 9);
+  EllipseDetector coarse;
+  CHECK(coarse.detect(frame, DetectMode::Ring).ellipses.empty());
+  DetectorOptions fallback;
+  fallback.coarse.fullResolutionFallback = true;
+  EllipseDetector withFallback(fallback);
+  CHECK(centreError(withFallback.detect(frame, DetectMode::Ring), truth) < 0.5);
+}
+
+TEST_CASE("frames within coarse.max_pixels take the direct path", "[coarse]") {
+  const Ellipse truth{640.2, 480.7, 150.0, 100.0, 0.2};
+  const cv::Mat frame = test::ringScene({1280, 960}, truth, 2.0, 3);
+  EllipseDetector coarse, direct(coarseOff());
+  const Detection c = coarse.detect(frame, DetectMode::Ring);
+  const Detection d = direct.detect(frame, DetectMode::Ring);
+  REQUIRE(c.ellipses.size() == 1);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(c.ellipses[0].ellipse.x == d.ellipses[0].ellipse.x);
+  CHECK(c.ellipses[0].ellipse.a == d.ellipses[0].ellipse.a);
+  DetectorOptions bad;
+  bad.coarse.maxPixels = 10;
+  CHECK(bad.Check() == "coarse.max_pixels must be >= 4096");
+}
+
+}  // namespace dockring
