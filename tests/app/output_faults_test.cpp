@@ -34,8 +34,11 @@ TEST_CASE("a full disk under the MP4: the error is said, the MP4 so far plays", 
   fs::create_directories(kDir);
   const fs::path mp4 = kDir / "full.mp4", detections = kDir / "full.jsonl", err = kDir / "full.err";
   fs::remove(mp4);
+  // 800 kB: room for a few whole fragments. A fragment is a second (50 frames, about 190 kB
+  // here), more when a loaded machine drops frames between the encoded ones; at 200 kB the
+  // first fragment was sometimes cut, leaving nothing to play.
   test::ChildProcess run =
-      runLimited(200,
+      runLimited(800,
                  "--quiet --source synth:seed=3,loop --fps 50 --size 640x480 --frames 3000 "
                  "--sink mp4:" +
                      mp4.string() + " --detections " + detections.string(),
@@ -45,7 +48,7 @@ TEST_CASE("a full disk under the MP4: the error is said, the MP4 so far plays", 
   const std::string message = test::readFile(err);
   INFO(message);
   CHECK(message.find("writing " + mp4.string() + " failed (File too large)") != std::string::npos);
-  CHECK(fs::file_size(mp4) <= 200 * 1024);
+  CHECK(fs::file_size(mp4) <= 800 * 1024);
   std::vector<nlohmann::json> lines;
   REQUIRE_NOTHROW(lines = test::readJsonLines(detections));
   const std::string probe = test::probeFrames(mp4);
