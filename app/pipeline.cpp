@@ -100,8 +100,8 @@ void LiveDetectorOptions::set(const DetectorOptions& options) {
 }
 
 bool LiveDetectorOptions::takeNewer(uint64_t* seen, DetectorOptions* out) const {
+  if (version_.load() == *seen) return false;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (version_ == *seen) return false;
   *seen = version_;
   *out = options_;
   return true;

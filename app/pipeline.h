@@ -30,7 +30,7 @@ class LiveDetectorOptions {
  private:
   mutable std::mutex mutex_;
   DetectorOptions options_;
-  uint64_t version_ = 0;
+  std::atomic<uint64_t> version_{0};  // read without the lock: the worker asks every frame
 };
 
 struct PipelineOptions {

@@ -238,6 +238,12 @@ void RenderSession::applyThresholds(DisplayControls* controls) {
   controls->thresholdsChanged = false;
   DetectorOptions changed = detector_;
   dockring::applyThresholds(controls->thresholds, &changed);
+  // Enter both commits and leaves the field: the second commit is the same values.
+  const DetectorThresholds now = thresholdsOf(detector_), asked = thresholdsOf(changed);
+  if (now.cannyLow == asked.cannyLow && now.cannyHigh == asked.cannyHigh &&
+      now.inlierDistance == asked.inlierDistance && now.minSupport == asked.minSupport) {
+    return;
+  }
   if (const std::string problem = changed.Check(); !problem.empty() || !options_.liveDetector) {
     std::fprintf(stderr, "thresholds not changed: %s\n",
                  problem.empty() ? "this run's detector takes none" : problem.c_str());

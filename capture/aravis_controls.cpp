@@ -60,9 +60,9 @@ std::vector<CameraControl> readAravisControls(ArvCamera* camera) {
   return controls;
 }
 
-std::string setAravisControl(ArvCamera* camera, const std::string& name, double value) {
-  if (const std::string problem = outOfBounds(readAravisControls(camera), name, value);
-      !problem.empty()) {
+std::string setAravisControl(ArvCamera* camera, const std::vector<CameraControl>& controls,
+                             const std::string& name, double value) {
+  if (const std::string problem = outOfBounds(controls, name, value); !problem.empty()) {
     return problem;
   }
   GError* error = nullptr;

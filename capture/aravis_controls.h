@@ -14,7 +14,9 @@ namespace dockring {
 // The ones the camera has, with their bounds and current values.
 std::vector<CameraControl> readAravisControls(ArvCamera* camera);
 
-// Sets one of them; "" or the reason (unknown name, out of bounds, refused by the camera).
-std::string setAravisControl(ArvCamera* camera, const std::string& name, double value);
+// Sets one of `controls` (as readAravisControls gave them); "" or the reason (unknown name,
+// out of bounds, refused by the camera).
+std::string setAravisControl(ArvCamera* camera, const std::vector<CameraControl>& controls,
+                             const std::string& name, double value);
 
 }  // namespace dockring

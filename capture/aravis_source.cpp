@@ -263,8 +263,9 @@ ReadStatus AravisSource::read(Frame* frame) {
   frame->image.release();
   if (controlLost_) return fail("camera lost (control channel lost: unplugged or powered off)");
   if (controls_.pending()) {
+    const std::vector<CameraControl> known = controls_.list();
     for (const auto& [name, value] : controls_.takeRequests()) {
-      const std::string problem = setAravisControl(camera_, name, value);
+      const std::string problem = setAravisControl(camera_, known, name, value);
       if (!problem.empty()) controls_.reportProblem(name + ": " + problem);
     }
     controls_.publish(readAravisControls(camera_));

@@ -30,18 +30,24 @@ ReconnectingSource::ReconnectingSource(std::unique_ptr<FrameSource> first, Opene
   if (source_) notes_ = source_->notes();
 }
 
-void ReconnectingSource::relayControls() {
+bool ReconnectingSource::relayControls() {
   CameraControls* inner = source_->cameraControls();
-  if (inner == nullptr) return;
-  for (const auto& [name, value] : controls_.takeRequests()) inner->request(name, value);
+  if (inner == nullptr) return false;
+  const std::vector<std::pair<std::string, double>> requests = controls_.takeRequests();
+  for (const auto& [name, value] : requests) inner->request(name, value);
   for (std::string& problem : inner->takeProblems()) controls_.reportProblem(std::move(problem));
+  return !requests.empty();
 }
 
 ReadStatus ReconnectingSource::read(Frame* frame) {
   if (!source_) return waitForCamera(frame);
-  relayControls();
+  // The camera's values change only when it applies requests, or when it is a new camera.
+  const bool republish = relayControls() || freshCamera_;
   const ReadStatus status = source_->read(frame);
-  if (CameraControls* inner = source_->cameraControls()) controls_.publish(inner->list());
+  if (CameraControls* inner = source_->cameraControls(); inner && republish) {
+    controls_.publish(inner->list());
+    freshCamera_ = false;
+  }
   if (status != ReadStatus::Error) return status;
   lostReason_ = source_->error();
   lastStatistics_ = source_->statistics();
@@ -69,6 +75,7 @@ ReadStatus ReconnectingSource::waitForCamera(Frame* frame) {
   source_ = reopen_(&error);
   if (!source_) return ReadStatus::Frame;
   ++reconnections_;
+  freshCamera_ = true;
   onEvent_("reconnected after " +
            seconds(std::chrono::duration<double>(Clock::now() - lostAt_).count()));
   return ReadStatus::Frame;  // the next read takes the new camera's first frame

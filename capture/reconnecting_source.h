@@ -36,8 +36,8 @@ class ReconnectingSource : public FrameSource {
 
  private:
   ReadStatus waitForCamera(Frame* frame);
-  // Hands requests to the camera and its refusals back.
-  void relayControls();
+  // Hands requests to the camera and its refusals back; true when there were requests.
+  bool relayControls();
 
   std::unique_ptr<FrameSource> source_;
   Opener reopen_;
@@ -49,6 +49,7 @@ class ReconnectingSource : public FrameSource {
   std::chrono::steady_clock::time_point lostAt_, lastTry_;
   int reconnections_ = 0;
   CameraControls controls_;
+  bool freshCamera_ = true;  // its controls not published yet
 };
 
 }  // namespace dockring

@@ -70,7 +70,10 @@ bool EllipseDetector::detectCoarse(const cv::Mat& image, Detection* out) {
       result.ms.total = msSince(start);
       return true;
     }
-    return false;  // the direct path at full resolution
+    candidates_.clear();  // the direct path at full resolution finds its own
+    arcs_.points.clear();
+    arcs_.arcs.clear();
+    return false;
   }
   const auto refineStart = Clock::now();
   DetectedEllipse& ring = result.ellipses[0];

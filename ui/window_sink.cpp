@@ -132,9 +132,14 @@ void WindowSink::draw() {
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   glfwSwapBuffers(window_);
-  drawMs_.push_back(
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-          .count());
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  if (drawMs_.size() < kDrawTimesKept) {
+    drawMs_.push_back(ms);
+  } else {
+    drawMs_[framesDrawn_ % kDrawTimesKept] = ms;
+  }
+  ++framesDrawn_;
   if (!options_.widgetMapPath.empty()) writeWidgetMap();
 }
 

@@ -50,9 +50,11 @@ class WindowSink : public FrameSink {
 
   DisplayControls& controls() { return controls_; }
 
-  // Frames drawn and the median time one took (texture upload, panel, swap), milliseconds.
-  int64_t framesDrawn() const { return static_cast<int64_t>(drawMs_.size()); }
+  // Frames drawn, and the median time one took (texture upload, panel, swap) over the last
+  // kDrawTimesKept of them, milliseconds.
+  int64_t framesDrawn() const { return framesDrawn_; }
   double medianDrawMs() const;
+  static constexpr size_t kDrawTimesKept = 9000;  // 5 minutes at 30 fps: a day's run stays small
 
  private:
   WindowSink() = default;
@@ -67,7 +69,8 @@ class WindowSink : public FrameSink {
   PanelView view_;
   WindowOptions options_;
   std::vector<WidgetRect> widgets_, writtenWidgets_;
-  std::vector<double> drawMs_;
+  std::vector<double> drawMs_;  // a ring of the last kDrawTimesKept
+  int64_t framesDrawn_ = 0;
   std::chrono::duration<double> period_{0};
   std::chrono::steady_clock::time_point lastShown_;
 };

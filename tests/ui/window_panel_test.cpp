@@ -95,16 +95,9 @@ std::string ocr(const cv::Mat& screen, const cv::Rect& region) {
 TEST_CASE("the panel shows the frame's ring and state and its controls act", "[window][panel]") {
   test::TestDisplay display;
   fs::remove_all(kDir);
-  fs::create_directories(kDir / "frames");
   // One approach frame with a large ring, shown over and over: full detection on every frame
   // (no tracking), so a threshold reaches each result.
-  ApproachOptions o;
-  o.width = 640;
-  o.height = 480;
-  const SynthFrame f = SynthSequence(o).frame(200);
-  REQUIRE(f.truth);
-  for (int i = 0; i < 600; ++i)
-    cv::imwrite((kDir / "frames" / cv::format("%04d.png", i)).string(), f.image);
+  test::writeStillFrames(kDir / "frames", 600);
   const fs::path detections = kDir / "panel.jsonl", widgets = kDir / "widgets.txt";
   test::ChildProcess run({DOCKRING_BINARY, "run", "--quiet", "--no-track", "--source",
                           "images:" + (kDir / "frames").string(), "--realtime", "--fps", "15",
@@ -113,8 +106,7 @@ TEST_CASE("the panel shows the frame's ring and state and its controls act", "[w
                          (kDir / "run.out").string(), (kDir / "run.err").string(),
                          {"DISPLAY=" + display.name(), "DOCKRING_WIDGET_MAP=" + widgets.string()});
   REQUIRE(run.started());
-  for (int i = 0; i < 100 && lineCount(detections) < 5; ++i) std::this_thread::sleep_for(100ms);
-  REQUIRE(lineCount(detections) >= 5);
+  REQUIRE(test::waitForLines(detections, 5));
   const WidgetMap map = readWidgets(widgets);
   for (const char* name : {"lamp", "pause", "record", "ring_values", "T_d", "save_config"})
     REQUIRE(map.count(name) == 1);
@@ -218,8 +210,7 @@ TEST_CASE("moving the panel's exposure control sets the GigE camera's exposure",
                          (kDir / "run.out").string(), (kDir / "run.err").string(),
                          {"DISPLAY=" + display.name(), "DOCKRING_WIDGET_MAP=" + widgets.string()});
   REQUIRE(run.started());
-  for (int i = 0; i < 100 && lineCount(detections) < 5; ++i) std::this_thread::sleep_for(100ms);
-  REQUIRE(lineCount(detections) >= 5);
+  REQUIRE(test::waitForLines(detections, 5));
   const WidgetMap map = readWidgets(widgets);
   REQUIRE(map.count("camera:ExposureTime") == 1);
   const cv::Point origin = windowOrigin(display.name());

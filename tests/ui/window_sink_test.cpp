@@ -77,15 +77,8 @@ std::pair<double, int> greenAlong(const Screenshot& s, const Ellipse& e, cv::Siz
 TEST_CASE("the window shows the frame with its ellipse, and the keys act", "[window]") {
   TestDisplay display;
   fs::remove_all(kDir);
-  fs::create_directories(kDir / "frames");
   // One approach frame with a large ring, shown over and over.
-  ApproachOptions o;
-  o.width = 640;
-  o.height = 480;
-  const SynthFrame f = SynthSequence(o).frame(200);
-  REQUIRE(f.truth);
-  for (int i = 0; i < 400; ++i)
-    cv::imwrite((kDir / "frames" / cv::format("%04d.png", i)).string(), f.image);
+  const Ellipse truth = test::writeStillFrames(kDir / "frames", 400);
   const fs::path detections = kDir / "window.jsonl";
   test::ChildProcess run({DOCKRING_BINARY, "run", "--quiet", "--no-hud", "--source",
                           "images:" + (kDir / "frames").string(), "--realtime", "--fps", "15",
@@ -93,13 +86,12 @@ TEST_CASE("the window shows the frame with its ellipse, and the keys act", "[win
                          (kDir / "run.out").string(), (kDir / "run.err").string(),
                          {"DISPLAY=" + display.name()});
   REQUIRE(run.started());
-  for (int i = 0; i < 100 && lineCount(detections) < 5; ++i) std::this_thread::sleep_for(100ms);
-  REQUIRE(lineCount(detections) >= 5);
+  REQUIRE(test::waitForLines(detections, 5));
 
   const Screenshot shown = test::screenshot(display.name(), kDir / "shot.png");
   REQUIRE(!shown.image.empty());
   REQUIRE(shown.window.area() > 0);
-  const auto [along, elsewhere] = greenAlong(shown, *f.truth, {640, 480});
+  const auto [along, elsewhere] = greenAlong(shown, truth, {640, 480});
   CHECK(along > 0.9);
   CHECK(elsewhere == 0);
 
@@ -110,13 +102,11 @@ TEST_CASE("the window shows the frame with its ellipse, and the keys act", "[win
   test::sendKey(display.name(), "period");  // step: exactly one
   CHECK(lineCount(detections) == paused + 1);
   test::sendKey(display.name(), "o");  // overlay off, redrawn while paused
-  CHECK(
-      greenAlong(test::screenshot(display.name(), kDir / "shot.png"), *f.truth, {640, 480}).first <
-      0.1);
+  CHECK(greenAlong(test::screenshot(display.name(), kDir / "shot.png"), truth, {640, 480}).first <
+        0.1);
   test::sendKey(display.name(), "o");
-  CHECK(
-      greenAlong(test::screenshot(display.name(), kDir / "shot.png"), *f.truth, {640, 480}).first >
-      0.9);
+  CHECK(greenAlong(test::screenshot(display.name(), kDir / "shot.png"), truth, {640, 480}).first >
+        0.9);
   test::sendKey(display.name(), "space");  // resume
   std::this_thread::sleep_for(500ms);
   CHECK(lineCount(detections) > paused + 2);

@@ -17,6 +17,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "synth/synth_sequence.h"
 #include "tests/child_process.h"
 
 namespace dockring::test {
@@ -82,6 +83,25 @@ inline Screenshot screenshot(const std::string& display, const std::filesystem::
       ("import -display " + display + " -window root " + path.string() + " 2>/dev/null").c_str());
   s.image = cv::imread(path.string());
   return s;
+}
+
+// `count` copies of frame 200 of the default 640x480 approach (a large ring) as NNNN.png in
+// `dir`, for a window that shows one ring over and over; the ring's truth.
+inline Ellipse writeStillFrames(const std::filesystem::path& dir, int count) {
+  ApproachOptions o;
+  o.width = 640;
+  o.height = 480;
+  const SynthFrame f = SynthSequence(o).frame(200);
+  std::filesystem::create_directories(dir);
+  for (int i = 0; i < count; ++i) cv::imwrite((dir / cv::format("%04d.png", i)).string(), f.image);
+  return f.truth.value();
+}
+
+// Waits up to 10 s for `path` to hold `lines` lines; true when it does.
+inline bool waitForLines(const std::filesystem::path& path, int lines) {
+  using namespace std::chrono_literals;
+  for (int i = 0; i < 100 && lineCount(path) < lines; ++i) std::this_thread::sleep_for(100ms);
+  return lineCount(path) >= lines;
 }
 
 // Sends key `name` (xdotool's names) to the dockring window and lets it act.
