@@ -67,7 +67,7 @@ double msSince(Clock::time_point t0) {
 std::string DetectorOptions::Check() const {
   for (const std::string& problem :
        {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
-        selection.Check(), refinement.Check(), visible.Check(), secondLook.Check(),
+        selection.Check(), refinement.Check(), refit.Check(), visible.Check(), secondLook.Check(),
         concentric.Check(), all.Check(), coarse.Check()}) {
     if (!problem.empty()) return problem;
   }
@@ -269,6 +269,25 @@ bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse
   return true;
 }
 
+bool EllipseDetector::refitSupported(int count, DetectedEllipse* c) {
+  const RefitOptions& ro = options_.refit;
+  if (!ro.enabled || c->support < ro.minSupport) return false;
+  if (ro.maxSemiAxis > 0 && c->ellipse.a > ro.maxSemiAxis) return false;
+  ValidationOptions wide = validation_;
+  wide.supportRadius = ro.gatherRadius;
+  Ellipse e = c->ellipse;
+  for (int round = 0; round < ro.rounds; ++round) {
+    refinePoints_.clear();
+    gatherSupport(edges_, e, c->polarity, wide, &refinePoints_);
+    if (refinePoints_.size() < 6 || !fitEllipseDirect(refinePoints_, &e)) return false;
+    if (e.b < options_.fit.minSemiAxis || e.b < options_.fit.minAxisRatio * e.a) return false;
+  }
+  c->arcScore = arcScore(arcs_.points, ranges_, e, validation_.inlierDistance);
+  if (c->arcScore <= validation_.minArcScore) return false;
+  c->ellipse = e;
+  return options_.visible.enabled ? ringSupported(e, count, c) : wholeSupported(e, count, c);
+}
+
 bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
   const double diagonal = std::hypot(edges_.edges.cols, edges_.edges.rows);
   const FitOptions& fo = options_.fit;
@@ -290,9 +309,10 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
   c.arcScore = arcScore(arcs_.points, ranges_, e, validation_.inlierDistance);
   bool accepted = false;
   if (c.arcScore > validation_.minArcScore) {
-    const bool supported = mode_ == DetectMode::Ring && options_.visible.enabled
-                               ? ringSupported(e, count, &c)
-                               : wholeSupported(e, count, &c);
+    bool supported = mode_ == DetectMode::Ring && options_.visible.enabled
+                         ? ringSupported(e, count, &c)
+                         : wholeSupported(e, count, &c);
+    if (!supported && mode_ == DetectMode::Ring) supported = refitSupported(count, &c);
     if (supported) {
       c.quality = candidateQuality(c.arcScore, c.support, c.tightSupport);
       for (int k = 0; k < count; ++k) c.arcs[k] = ids[k];

@@ -112,6 +112,7 @@ struct DetectorOptions {
   ValidationOptions validation;
   SelectionOptions selection;
   RefinementOptions refinement;
+  RefitOptions refit;
   VisibleSupportOptions visible;
   SecondLookOptions secondLook;
   ConcentricOptions concentric;
@@ -162,6 +163,9 @@ class EllipseDetector {
   // perimeter (all mode), or on the part in view with its gaps explained (ring mode).
   bool wholeSupported(const Ellipse& e, int count, DetectedEllipse* c);
   bool ringSupported(const Ellipse& e, int count, DetectedEllipse* c);
+  // A candidate whose arcs gave a loose fit, refitted to the edges along its perimeter
+  // (RefitOptions) and validated again.
+  bool refitSupported(int count, DetectedEllipse* c);
   // Ring mode at a reduced scale, refitted at full resolution (CoarseOptions); false when the
   // frame is small enough for the direct path.
   bool detectCoarse(const cv::Mat& image, Detection* out);

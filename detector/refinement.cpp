@@ -12,6 +12,14 @@ std::string RefinementOptions::Check() const {
   return "";
 }
 
+std::string RefitOptions::Check() const {
+  if (!(maxSemiAxis >= 0)) return "refit.max_semi_axis must be >= 0";
+  if (!(minSupport >= 0 && minSupport <= 1)) return "refit.min_support must be in [0, 1]";
+  if (gatherRadius < 1 || gatherRadius > 4) return "refit.gather_radius must be in [1, 4]";
+  if (rounds < 1 || rounds > 10) return "refit.rounds must be in [1, 10]";
+  return "";
+}
+
 namespace {
 
 double magnitudeAt(const EdgeMap& edges, double x, double y) {

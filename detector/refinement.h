@@ -24,6 +24,26 @@ struct RefinementOptions {
   std::string Check() const;
 };
 
+// Ring mode's second chance for a candidate that failed validation: a ring a few pixels across
+// has quadrant arcs of a few pixels, an arc cut short by an occluder or smeared by blur bends
+// the fit, and the ellipse fitted to them can miss the far side by a pixel or two. The candidate
+// is refitted to the edge pixels along its whole perimeter, gathered a little wider, a few
+// rounds, then validated again as any other (the same bars: it gains no leniency, only a better
+// ellipse), and its arcs must still lie on the refit.
+struct RefitOptions {
+  bool enabled = true;
+  // Only candidates of at most this semi-major axis (pixels); 0: any size.
+  double maxSemiAxis = 0.0;
+  // Only candidates with at least this support along the perimeter before the refit.
+  double minSupport = 0.5;
+  // Edge pixels backing the perimeter are gathered within this many pixels of it.
+  int gatherRadius = 2;
+  // Rounds of gather-and-refit.
+  int rounds = 3;
+
+  std::string Check() const;
+};
+
 // Sub-pixel position of edge pixel (x, y): the parabola through the gradient magnitudes at the
 // pixel and one step either side along the gradient.
 Eigen::Vector2d subpixelEdge(const EdgeMap& edges, int x, int y);

@@ -15,6 +15,9 @@ std::string VisibleSupportOptions::Check() const {
   if (!(crossingCosine >= 0 && crossingCosine <= 1)) {
     return "visible.crossing_cosine must be in [0, 1]";
   }
+  if (!(crossingParallel >= 0 && crossingParallel <= 1)) {
+    return "visible.crossing_parallel must be in [0, 1]";
+  }
   if (!(minVisibleShare > 0 && minVisibleShare <= 1)) {
     return "visible.min_visible_share must be in (0, 1]";
   }
@@ -73,23 +76,28 @@ bool crossedAt(const EdgeMap& edges, const Ellipse& e, double t,
   const Eigen::Vector2d tng(-nrm.y(), nrm.x());
   const int reach = static_cast<int>(std::clamp(options.crossingReach * e.b, 3.0, 10.0));
   const int w = edges.edges.cols, h = edges.edges.rows;
-  bool inside = false, outside = false;
+  // The nearest crossing edge pixel's unit gradient on each side (zero until one is found).
+  Eigen::Vector2d inside(0, 0), outside(0, 0);
   for (int s = -reach; s <= reach; ++s) {
     if (std::abs(s) < 2) continue;  // the ellipse's own edge pixels
-    if ((s < 0 && inside) || (s > 0 && outside)) continue;
+    Eigen::Vector2d& side = s < 0 ? inside : outside;
+    if (side.squaredNorm() > 0) continue;
     for (int q = -reach; q <= reach; ++q) {
       const Eigen::Vector2d x = p + s * nrm + q * tng;
       const int ix = cvRound(x.x()), iy = cvRound(x.y());
       if (ix < 0 || iy < 0 || ix >= w || iy >= h || !edges.edges.ptr<uchar>(iy)[ix]) continue;
-      const double gx = edges.dx.ptr<short>(iy)[ix], gy = edges.dy.ptr<short>(iy)[ix];
-      const double g = std::sqrt(gx * gx + gy * gy);
-      if (g <= 0 || std::abs(gx * nrm.x() + gy * nrm.y()) > options.crossingCosine * g) continue;
-      (s < 0 ? inside : outside) = true;
+      const Eigen::Vector2d g(edges.dx.ptr<short>(iy)[ix], edges.dy.ptr<short>(iy)[ix]);
+      const double len = g.norm();
+      if (len <= 0 || std::abs(g.dot(nrm)) > options.crossingCosine * len) continue;
+      side = g / len;
       break;
     }
-    if (inside && outside) return true;
   }
-  return false;
+  if (inside.squaredNorm() == 0 || outside.squaredNorm() == 0) return false;
+  // One outline across the ellipse: its two sides run alike (the gradient may flip sign where
+  // the occluder's grey lies between hatch and face). Two unrelated edges, a crescent's horn
+  // and an arm beside it, seldom do.
+  return std::abs(inside.dot(outside)) >= options.crossingParallel;
 }
 
 VisibleSupport visibleSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,

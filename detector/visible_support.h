@@ -33,6 +33,9 @@ struct VisibleSupportOptions {
   // A crossing edge pixel's gradient is at least acos(crossingCosine) away from the ellipse's
   // normal (the ellipse's own edge, and concentric ones, are along it).
   double crossingCosine = 0.9;
+  // The crossing edges inside and outside are one occluder's outline: their gradients are
+  // parallel (either sign) to this cosine at least. 0 accepts any two edges.
+  double crossingParallel = 0.7;
   // Accepted when the visible part (in the frame, outside explained gaps) is at least this share
   // of the perimeter...
   double minVisibleShare = 0.5;

@@ -34,18 +34,19 @@ void growUntilVisible(HardSceneSpec* s, double visible, double HardOccluder::*si
   }
 }
 
-double ringIoU(const HardSceneSpec& spec, double* visible = nullptr) {
+double ringIoU(const HardSceneSpec& spec, double* visible = nullptr,
+               const dockring::DetectorOptions& options = {}) {
   const dockring::HardScene scene = dockring::renderHardScene(spec);
   if (visible) *visible = scene.visibleShare;
-  dockring::EllipseDetector detector;
+  dockring::EllipseDetector detector(options);
   const auto d = detector.detect(scene.image, dockring::DetectMode::Ring);
   if (d.ellipses.empty()) return 0.0;
   return dockring::ellipseIoU(d.ellipses[0].ellipse, *scene.truth);
 }
 
-bool anyRing(const HardSceneSpec& spec) {
+bool anyRing(const HardSceneSpec& spec, const dockring::DetectorOptions& options = {}) {
   const dockring::HardScene scene = dockring::renderHardScene(spec);
-  dockring::EllipseDetector detector;
+  dockring::EllipseDetector detector(options);
   return !detector.detect(scene.image, dockring::DetectMode::Ring).ellipses.empty();
 }
 
@@ -106,6 +107,30 @@ TEST_CASE("a ring of 7 px inner radius: found", "[hard]") {
   // derivatives.
   s.body = 140;
   CHECK(ringIoU(s) >= 0.8);
+}
+
+TEST_CASE("a ring of 6.6 px whose two arcs fit loosely: found by the refit", "[hard]") {
+  // Still 327 of the tuning seed: a seam crosses the ring's right side and only the two left
+  // quadrant arcs are clean; their fit misses the right side by 1-2 px until refitted.
+  const HardSceneSpec s = dockring::hardSceneSpec(1, 327, 330);
+  REQUIRE(s.condition == HardCondition::Small);
+  CHECK(ringIoU(s) >= 0.8);
+  dockring::DetectorOptions noRefit;
+  noRefit.refit.enabled = false;
+  CHECK(ringIoU(s, nullptr, noRefit) < 0.8);
+}
+
+TEST_CASE("an arm ending at a C stroke's gap does not explain the gap", "[hard]") {
+  // Still 361 of the tuning seed: the arm crosses the stroke at one end of its gap and its
+  // round tip ends at the other, beside the stroke's end. Inside the ellipse there is the
+  // stroke's end, outside the tip's outline: two edges that do not run alike.
+  const HardSceneSpec s = dockring::hardSceneSpec(1, 361, 330);
+  REQUIRE(s.negative == HardNegative::PartialCircle);
+  REQUIRE_FALSE(s.occluders.empty());
+  CHECK_FALSE(anyRing(s));
+  dockring::DetectorOptions anyTwoEdges;
+  anyTwoEdges.visible.crossingParallel = 0;
+  CHECK(anyRing(s, anyTwoEdges));
 }
 
 TEST_CASE("crescents, partial circles, bolt circles and bright disks are not the ring", "[hard]") {
