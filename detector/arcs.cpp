@@ -14,6 +14,7 @@ std::string ArcOptions::Check() const {
     return "arcs.straight_relative must be in [0, 0.5)";
   }
   if (!(cornerRatio >= 0 && cornerRatio < 1)) return "arcs.corner_ratio must be in [0, 1)";
+  if (cornerMinStraight < 0) return "arcs.corner_min_straight must be >= 0";
   if (endNormalPixels < 1) return "arcs.end_normal_pixels must be >= 1";
   return "";
 }
@@ -267,7 +268,10 @@ void splitAndEmit(const EdgeMap& edges, const ArcOptions& options, int gradQuadr
     if (m > begin + 1 && m < end - 2) {
       const double sl = std::abs(signedSagitta(comp, begin, m + 1, nullptr));
       const double sr = std::abs(signedSagitta(comp, m, end, nullptr));
-      if (std::min(sl, sr) < options.cornerRatio * std::abs(s)) {
+      const double bar = options.cornerRatio * std::abs(s);
+      const bool leftStraight = sl < bar && m + 1 - begin >= options.cornerMinStraight;
+      const bool rightStraight = sr < bar && end - m >= options.cornerMinStraight;
+      if (leftStraight || rightStraight) {
         ranges.push_back({begin, m + 1});
         ranges.push_back({m + 1, end});
         continue;

@@ -43,6 +43,9 @@ struct ArcOptions {
   // by less than this fraction of the whole arc's deviation (a corner, or a curve running into a
   // straight edge). An elliptic quarter arc gives about 0.25.
   double cornerRatio = 0.1;
+  // ... and that half is at least this many pixels long: a shorter straight run is how the pixel
+  // grid draws a tight curve (a quarter of a ring 8 px across is two or three such runs).
+  int cornerMinStraight = 6;
   // How many pixels at each end are averaged for the end normals used by the tangent test.
   int endNormalPixels = 5;
   // Keep arcs of bright-inside ellipses (needed only by the all-ellipses mode).

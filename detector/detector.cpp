@@ -81,6 +81,7 @@ std::string AllModeOptions::Check() const {
   if (!(supportCosine >= -1 && supportCosine <= 1)) return "all.support_cosine must be in [-1, 1]";
   if (maxTriplets < 1) return "all.max_triplets must be >= 1";
   if (minArcLength < 3) return "all.min_arc_length must be >= 3";
+  if (cornerMinStraight < 0) return "all.corner_min_straight must be >= 0";
   return "";
 }
 
@@ -132,7 +133,10 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   mode_ = mode;
   ArcOptions arcOptions = options_.arcs;
   arcOptions.keepBrightInside = arcOptions.keepBrightInside && mode == DetectMode::All;
-  if (mode == DetectMode::All) arcOptions.minLength = options_.all.minArcLength;
+  if (mode == DetectMode::All) {
+    arcOptions.minLength = options_.all.minArcLength;
+    arcOptions.cornerMinStraight = options_.all.cornerMinStraight;
+  }
   grouping_ = options_.grouping;
   // All-ellipses mode has its own edge thresholds and support direction (AllModeOptions).
   EdgeOptions edgeOptions = options_.edges;

@@ -80,6 +80,9 @@ struct AllModeOptions {
   // In place of arcs.min_length (T_p): fewer, longer arcs to group (F 0.487 -> 0.490 on
   // Prasad at 14, 0.488 at 16, and less grouping work).
   int minArcLength = 14;
+  // In place of arcs.corner_min_straight: 0 cuts at every corner, as before ring mode's change
+  // (F 0.612 -> 0.608 on Prasad+, 0.527 -> 0.522 on Tableware with ring mode's 6).
+  int cornerMinStraight = 0;
 
   std::string Check() const;
 };

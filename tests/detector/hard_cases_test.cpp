@@ -109,15 +109,27 @@ TEST_CASE("a ring of 7 px inner radius: found", "[hard]") {
   CHECK(ringIoU(s) >= 0.8);
 }
 
-TEST_CASE("a ring of 6.6 px whose two arcs fit loosely: found by the refit", "[hard]") {
-  // Still 327 of the tuning seed: a seam crosses the ring's right side and only the two left
-  // quadrant arcs are clean; their fit misses the right side by 1-2 px until refitted.
-  const HardSceneSpec s = dockring::hardSceneSpec(1, 327, 330);
-  REQUIRE(s.condition == HardCondition::Small);
+TEST_CASE("a ring whose arcs fit loosely is refitted to its perimeter's edges: found", "[hard]") {
+  // Still 89 of the tuning seed: an arm hides 38 % of a 23 x 13 px ring; the arcs left beside
+  // it fit an ellipse that misses the far side until refitted.
+  const HardSceneSpec s = dockring::hardSceneSpec(1, 89, 330);
+  REQUIRE(s.condition == HardCondition::Bar);
   CHECK(ringIoU(s) >= 0.8);
   dockring::DetectorOptions noRefit;
   noRefit.refit.enabled = false;
   CHECK(ringIoU(s, nullptr, noRefit) < 0.8);
+}
+
+TEST_CASE("a ring 8 px across: its quarter arcs are not cut at the pixel grid's steps", "[hard]") {
+  // Still 41 of the seed-3 yardstick (tuning): a clean 8.4 x 6.2 px ring whose quarter arcs,
+  // drawn by the pixel grid as runs of 3-5 straight pixels, the corner cut used to break into
+  // pieces shorter than the shortest arc.
+  const HardSceneSpec s = dockring::hardSceneSpec(3, 41, 330);
+  REQUIRE(s.condition == HardCondition::Small);
+  CHECK(ringIoU(s) >= 0.8);
+  dockring::DetectorOptions cutEveryCorner;
+  cutEveryCorner.arcs.cornerMinStraight = 0;
+  CHECK(ringIoU(s, nullptr, cutEveryCorner) < 0.8);
 }
 
 TEST_CASE("an arm ending at a C stroke's gap does not explain the gap", "[hard]") {
