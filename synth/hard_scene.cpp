@@ -210,6 +210,37 @@ void sampleRing(Rng& rng, HardSceneSpec* s) {
   addOccluders(rng, s);
 }
 
+// True when the distractor's outline at parameter phi (its own u, v frame) is where a ring's
+// edge would run and the distractor has none: a partial circle's gap, a crescent's bite.
+bool missingAt(const HardSceneSpec& s, double phi) {
+  const double p = s.distractorParam;
+  const double turn = (phi + M_PI) / (2 * M_PI);
+  switch (s.negative) {
+    case HardNegative::PartialCircle:
+      return p < 1.0 ? turn <= p : turn >= p - 1.0;
+    case HardNegative::Crescent:
+      return std::hypot(std::cos(phi) - p, std::sin(phi)) < 0.95;
+    default:
+      return false;
+  }
+}
+
+// True when `arm` covers the distractor's outline where it is missing, or within 0.15 rad of
+// either end of that stretch.
+bool hidesMissingPart(const HardOccluder& arm, const HardSceneSpec& s) {
+  constexpr int kSamples = 720;
+  constexpr double kMargin = 0.15;
+  for (int k = 0; k < kSamples; ++k) {
+    const double phi = -M_PI + 2 * M_PI * k / kSamples;
+    if (!missingAt(s, phi) && !missingAt(s, phi - kMargin) && !missingAt(s, phi + kMargin)) {
+      continue;
+    }
+    const Eigen::Vector2d q = ellipsePoint(s.distractor, phi);
+    if (arm.covers(q.x(), q.y())) return true;
+  }
+  return false;
+}
+
 void sampleNegative(Rng& rng, HardSceneSpec* s) {
   const double shortSide = std::min(s->size.width, s->size.height);
   Ellipse& e = s->distractor;
@@ -241,13 +272,20 @@ void sampleNegative(Rng& rng, HardSceneSpec* s) {
       break;
   }
   if (uniform(rng, 0, 1) < 0.25) {  // an arm in the view as well
-    HardOccluder arm;
-    arm.shape = HardOccluder::Shape::Bar;
-    arm.from = {uniform(rng, 0, s->size.width), 0};
-    arm.to = {uniform(rng, 0, s->size.width), uniform(rng, 0.3, 0.8) * s->size.height};
-    arm.radius = uniform(rng, 0.03, 0.07) * shortSide;
-    arm.grey = uniform(rng, 60, 200);
-    s->occluders.push_back(arm);
+    // Redrawn while it hides what tells the distractor from a ring (at most 20 times, then
+    // left out): a partial circle whose gap an arm covers, or a crescent whose bite it covers,
+    // is to the eye too a ring under an arm, not a partial circle "whose gap nothing hides".
+    for (int attempt = 0; attempt < 20; ++attempt) {
+      HardOccluder arm;
+      arm.shape = HardOccluder::Shape::Bar;
+      arm.from = {uniform(rng, 0, s->size.width), 0};
+      arm.to = {uniform(rng, 0, s->size.width), uniform(rng, 0.3, 0.8) * s->size.height};
+      arm.radius = uniform(rng, 0.03, 0.07) * shortSide;
+      arm.grey = uniform(rng, 60, 200);
+      if (hidesMissingPart(arm, *s)) continue;
+      s->occluders.push_back(arm);
+      break;
+    }
   }
 }
 

@@ -78,3 +78,39 @@ TEST_CASE("the drawn boundary lies on the truth: the hatch is dark inside, the f
   CHECK(scene.contrast == Approx(150));
   CHECK(scene.visibleShare == Approx(1.0));
 }
+
+TEST_CASE("a ring-free still's arm leaves a partial circle's gap and a crescent's bite in view") {
+  // Just inside the distractor's outline (0.97 of it: in a C stroke, a wedge-cut disk or a
+  // crescent) the face shows through where the distractor has its gap or bite; with the still's arm
+  // drawn, every such sample must still show the face.
+  int checked = 0;
+  for (int i = 0; i < 400 && checked < 12; ++i) {
+    dockring::HardSceneSpec s = dockring::hardSceneSpec(1, i, 0);
+    if (s.occluders.empty() || (s.negative != dockring::HardNegative::PartialCircle &&
+                                s.negative != dockring::HardNegative::Crescent)) {
+      continue;
+    }
+    s.degradation = {};
+    dockring::HardSceneSpec bare = s;
+    bare.occluders.clear();
+    cv::Mat withArm, without;
+    cv::cvtColor(dockring::renderHardScene(s).image, withArm, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(dockring::renderHardScene(bare).image, without, cv::COLOR_BGR2GRAY);
+    dockring::Ellipse inner = s.distractor;
+    inner.a *= 0.97;
+    inner.b *= 0.97;
+    int gap = 0, hidden = 0;
+    for (int k = 0; k < 720; ++k) {
+      const Eigen::Vector2d p = dockring::ellipsePoint(inner, 2 * M_PI * k / 720);
+      const int x = cvRound(p.x()), y = cvRound(p.y());
+      if (x < 0 || y < 0 || x >= without.cols || y >= without.rows) continue;
+      if (std::abs(without.at<uchar>(y, x) - s.face) > 1) continue;
+      ++gap;
+      hidden += withArm.at<uchar>(y, x) != without.at<uchar>(y, x);
+    }
+    CHECK(gap > 0);
+    CHECK(hidden == 0);
+    ++checked;
+  }
+  CHECK(checked == 12);
+}
