@@ -14,32 +14,6 @@ using Clock = std::chrono::steady_clock;
 // Ring candidates backed along this share of the perimeter in the frame have no gap to explain.
 constexpr double kNothingToExplain = 0.95;
 
-// Mean grey of `gray` over 32 points of the ellipse scaled by `scale` about its centre (points
-// off the frame skipped; -1 when none is on it).
-double meanGreyAt(const cv::Mat& gray, const Ellipse& e, double scale) {
-  double sum = 0;
-  int count = 0;
-  for (int k = 0; k < 32; ++k) {
-    Ellipse s = e;
-    s.a *= scale;
-    s.b *= scale;
-    const Eigen::Vector2d p = ellipsePoint(s, 2 * M_PI * k / 32);
-    const int x = cvRound(p.x()), y = cvRound(p.y());
-    if (x < 0 || y < 0 || x >= gray.cols || y >= gray.rows) continue;
-    sum += gray.ptr<uchar>(y)[x];
-    ++count;
-  }
-  return count ? sum / count : -1.0;
-}
-
-// True when the ring's surroundings, 2.5 radii out, are darker than midway between its inside
-// and its face: a small bright-rimmed ellipse inside a hatch (a marker) rather than the ring.
-bool darkAround(const cv::Mat& gray, const Ellipse& e) {
-  const double inside = meanGreyAt(gray, e, 0.5), face = meanGreyAt(gray, e, 1.2);
-  const double around = meanGreyAt(gray, e, 2.5);
-  return around >= 0 && around < 0.5 * (inside + face);
-}
-
 // True when most of the ring face's outer edge (1.3x the ellipse) lies in a frame of `size`,
 // so that a partner could have been seen.
 bool faceInFrame(const Ellipse& e, cv::Size size) {
@@ -57,6 +31,13 @@ bool faceInFrame(const Ellipse& e, cv::Size size) {
 // True when `outer` is larger than `inner` and holds its centre.
 bool encloses(const Ellipse& outer, const Ellipse& inner) {
   return outer.a > inner.a && rayDistance(outer, Eigen::Vector2d(inner.x, inner.y)) > 0;
+}
+
+// True when the second look's ring `second` is to replace the first look's `first`.
+bool outranks(const DetectedEllipse& second, const DetectedEllipse& first,
+              const SecondLookOptions& look) {
+  if (encloses(second.ellipse, first.ellipse)) return true;
+  return second.partnerScale > 0 && second.ellipse.a > look.replaceScale * first.ellipse.a;
 }
 
 double msSince(Clock::time_point t0) {
@@ -97,6 +78,7 @@ std::string SecondLookOptions::Check() const {
     return "second_look.small_ring_share must be in [0, 1)";
   }
   if (minArcLength < 3) return "second_look.min_arc_length must be >= 3";
+  if (!(replaceScale >= 1)) return "second_look.replace_scale must be >= 1";
   return "";
 }
 
@@ -153,10 +135,10 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   const SecondLookOptions& look = options_.secondLook;
   const double shortSide = std::min(image.cols, image.rows);
   const bool small = !result.ellipses.empty() &&
-                     result.ellipses[0].ellipse.a < look.smallRingShare * shortSide &&
-                     darkAround(edges_.gray, result.ellipses[0].ellipse);
+                     result.ellipses[0].ellipse.a < look.smallRingShare * shortSide;
   if (mode == DetectMode::Ring && (result.ellipses.empty() || small) && look.enabled) {
-    // A small ring may be a marker inside a faint hatch: the second look may find the hatch.
+    // A small ring may be a marker inside a faint hatch, or a port beside a ring whose shaded
+    // side is faint: the second look may find the ring.
     const std::optional<DetectedEllipse> first =
         result.ellipses.empty() ? std::nullopt : std::optional(result.ellipses[0]);
     // Thresholds above the frame's noise: its median gradient magnitude, times a factor.
@@ -179,9 +161,9 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
           faceInFrame(result.ellipses[0].ellipse, image.size())) {
         result.ellipses.clear();
       }
-      // The first look's ring stands unless the second one found a larger ring around it.
-      if (first &&
-          (result.ellipses.empty() || !encloses(result.ellipses[0].ellipse, first->ellipse))) {
+      // The first look's ring stands unless the second one found a ring around it, or a far
+      // larger one with a concentric partner.
+      if (first && (result.ellipses.empty() || !outranks(result.ellipses[0], *first, look))) {
         result.ellipses.assign(1, *first);
       }
     }

@@ -51,9 +51,12 @@ struct SecondLookOptions {
   // The second look's grouping bounds (pairs, triplets, pair fits), as a share of the first's.
   double groupingShare = 0.25;
   // Also taken when the first look's ring is smaller than this share of the frame's short
-  // side and darkness lies around it (it may be a marker inside a hatch too faint for the
-  // first look).
+  // side: it may be a marker inside a hatch too faint for the first look, or a port beside a
+  // ring whose shaded side is.
   double smallRingShare = 0.12;
+  // The second look's ring then replaces the first's when it encloses it, or when it has a
+  // concentric partner and a semi-major axis over this many times the first's.
+  double replaceScale = 2.0;
   // The second look's ring needs a concentric partner where its face would lie in the frame:
   // at thresholds this low, a lone dark disk (an arm's round end, a dark part) is too easily
   // found.
