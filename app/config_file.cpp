@@ -73,6 +73,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"visible", "crossing_reach", &o.visible.crossingReach},
       {"visible", "crossing_cosine", &o.visible.crossingCosine},
       {"visible", "crossing_parallel", &o.visible.crossingParallel},
+      {"visible", "min_occluder_contrast", &o.visible.minOccluderContrast},
       {"visible", "min_visible_share", &o.visible.minVisibleShare},
       {"visible", "min_support", &o.visible.minSupport},
       {"visible", "small_ring", &o.visible.smallRing},

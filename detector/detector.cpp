@@ -134,8 +134,8 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
 
   const SecondLookOptions& look = options_.secondLook;
   const double shortSide = std::min(image.cols, image.rows);
-  const bool small = !result.ellipses.empty() &&
-                     result.ellipses[0].ellipse.a < look.smallRingShare * shortSide;
+  const bool small =
+      !result.ellipses.empty() && result.ellipses[0].ellipse.a < look.smallRingShare * shortSide;
   if (mode == DetectMode::Ring && (result.ellipses.empty() || small) && look.enabled) {
     // A small ring may be a marker inside a faint hatch, or a port beside a ring whose shaded
     // side is faint: the second look may find the ring.

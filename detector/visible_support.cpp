@@ -15,6 +15,7 @@ std::string VisibleSupportOptions::Check() const {
   if (!(crossingCosine >= 0 && crossingCosine <= 1)) {
     return "visible.crossing_cosine must be in [0, 1]";
   }
+  if (!(minOccluderContrast >= 0)) return "visible.min_occluder_contrast must be >= 0";
   if (!(crossingParallel >= 0 && crossingParallel <= 1)) {
     return "visible.crossing_parallel must be in [0, 1]";
   }
@@ -68,6 +69,40 @@ void sampleStates(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
   }
 }
 
+// Mean grey of `gray` a few pixels outside `e` beside its backed samples (-1 when none is in
+// the frame).
+double greyOutside(const cv::Mat& gray, const Ellipse& e, const std::vector<uint8_t>& states) {
+  const int n = static_cast<int>(states.size());
+  const double out = std::clamp(0.1 * e.b, 2.0, 5.0);
+  double sum = 0;
+  int count = 0;
+  for (int k = 0; k < n; ++k) {
+    if (states[k] != kBacked) continue;
+    const double t = 2 * M_PI * k / n;
+    const Eigen::Vector2d p = ellipsePoint(e, t) + out * ellipseNormal(e, t);
+    const int x = cvRound(p.x()), y = cvRound(p.y());
+    if (x < 0 || y < 0 || x >= gray.cols || y >= gray.rows) continue;
+    sum += gray.ptr<uchar>(y)[x];
+    ++count;
+  }
+  return count ? sum / count : -1.0;
+}
+
+// Mean grey of `gray` on `e` over the `len` samples (of `n`) from `first`: an occluder's grey
+// where one hides the ellipse.
+double greyAlong(const cv::Mat& gray, const Ellipse& e, int n, int first, int len) {
+  double sum = 0;
+  int count = 0;
+  for (int i = 0; i < len; ++i) {
+    const Eigen::Vector2d p = ellipsePoint(e, 2 * M_PI * ((first + i) % n) / n);
+    const int x = cvRound(p.x()), y = cvRound(p.y());
+    if (x < 0 || y < 0 || x >= gray.cols || y >= gray.rows) continue;
+    sum += gray.ptr<uchar>(y)[x];
+    ++count;
+  }
+  return count ? sum / count : -1.0;
+}
+
 }  // namespace
 
 bool crossedAt(const EdgeMap& edges, const Ellipse& e, double t,
@@ -119,6 +154,12 @@ VisibleSupport visibleSupport(const EdgeMap& edges, const Ellipse& e, Polarity p
   auto explainedEnd = [&](int k, int neighbour) {
     return st[neighbour] == kOutside || crossedAt(edges, e, 2 * M_PI * k / n, options);
   };
+  // The face's grey just outside the backed samples, against which an occluder must show.
+  const double face = options.minOccluderContrast > 0 ? greyOutside(edges.gray, e, st) : -1.0;
+  auto covered = [&](int first, int len) {
+    return face < 0 ||
+           std::abs(greyAlong(edges.gray, e, n, first, len) - face) >= options.minOccluderContrast;
+  };
   int explained = 0;
   if (minSupport > 0) {
     // The best support any explanation could give: every long run explained. Below the bar,
@@ -146,8 +187,9 @@ VisibleSupport visibleSupport(const EdgeMap& edges, const Ellipse& e, Polarity p
     int len = 0;
     while (i + len <= n && st[(start + i + len) % n] == kUnbacked) ++len;
     const int first = k, last = (start + i + len - 1) % n;
+    const bool frameEnds = st[(first + n - 1) % n] == kOutside || st[(last + 1) % n] == kOutside;
     if (len >= minGap && explainedEnd(first, (first + n - 1) % n) &&
-        explainedEnd(last, (last + 1) % n)) {
+        explainedEnd(last, (last + 1) % n) && (frameEnds || covered(first, len))) {
       explained += len;
       ++out.explainedGaps;
     }

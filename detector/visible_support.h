@@ -1,9 +1,9 @@
 // Validation on the part of the perimeter that can be seen. A ring partly hidden by an arm, a
 // blob, a label or the frame edge has too little support along its whole perimeter; here a
 // long unbacked run of the perimeter is left out of the count when it is explained: the frame
-// edge ends it, or another edge crosses the ellipse at both of its ends, inside and outside (an
-// occluder's outline does; a crescent's horn, a partial circle's cut or a bolt circle's gaps
-// do not, so those stay counted against the candidate).
+// edge ends it, or another edge crosses the ellipse at both of its ends, inside and outside, and
+// the gap is not the face's grey (an occluder's outline does; a crescent's horn, a partial
+// circle's cut or a bolt circle's gaps do not, so those stay counted against the candidate).
 #pragma once
 
 #include <cstdint>
@@ -36,6 +36,11 @@ struct VisibleSupportOptions {
   // The crossing edges inside and outside are one occluder's outline: their gradients are
   // parallel (either sign) to this cosine at least. 0 accepts any two edges.
   double crossingParallel = 0.7;
+  // Along an explained gap (not one the frame edge ends) the ellipse's grey differs from the
+  // face's just outside the backed part by at least this many grey levels: something else lies
+  // over it. Where the face itself shows through (a crescent's bite, a partial circle's gap)
+  // nothing hides the ellipse. 0 turns the test off.
+  double minOccluderContrast = 12.0;
   // Accepted when the visible part (in the frame, outside explained gaps) is at least this share
   // of the perimeter...
   double minVisibleShare = 0.5;

@@ -133,12 +133,20 @@ TEST_CASE("a ring 8 px across: its quarter arcs are not cut at the pixel grid's 
 }
 
 TEST_CASE("an arm ending at a C stroke's gap does not explain the gap", "[hard]") {
-  // Still 361 of the tuning seed: the arm crosses the stroke at one end of its gap and its
-  // round tip ends at the other, beside the stroke's end. Inside the ellipse there is the
-  // stroke's end, outside the tip's outline: two edges that do not run alike.
-  const HardSceneSpec s = dockring::hardSceneSpec(1, 361, 330);
-  REQUIRE(s.negative == HardNegative::PartialCircle);
-  REQUIRE_FALSE(s.occluders.empty());
+  // The arm comes down across the stroke at one end of its gap and its round tip ends at the
+  // other, beside the stroke's end. Inside the ellipse there is the stroke's end, outside the
+  // tip's outline: two edges that do not run alike.
+  HardSceneSpec s = negativeSpec(HardNegative::PartialCircle, 1.7);  // gap from 0.4 pi to pi
+  const Eigen::Vector2d crossed = dockring::ellipsePoint(s.distractor, 0.4 * M_PI);
+  const Eigen::Vector2d tip = dockring::ellipsePoint(s.distractor, M_PI);
+  const Eigen::Vector2d along = (crossed - tip).normalized();
+  HardOccluder arm;
+  arm.shape = HardOccluder::Shape::Bar;
+  arm.to = {tip.x(), tip.y()};
+  arm.from = {crossed.x() + 400 * along.x(), crossed.y() + 400 * along.y()};
+  arm.radius = 8;
+  arm.grey = 130;
+  s.occluders.push_back(arm);
   CHECK_FALSE(anyRing(s));
   dockring::DetectorOptions anyTwoEdges;
   anyTwoEdges.visible.crossingParallel = 0;
