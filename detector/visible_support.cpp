@@ -69,23 +69,26 @@ void sampleStates(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
   }
 }
 
-// Mean grey of `gray` a few pixels outside `e` beside its backed samples (-1 when none is in
-// the frame).
-double greyOutside(const cv::Mat& gray, const Ellipse& e, const std::vector<uint8_t>& states) {
-  const int n = static_cast<int>(states.size());
-  const double out = std::clamp(0.1 * e.b, 2.0, 5.0);
-  double sum = 0;
-  int count = 0;
+// Median grey of `gray` a few pixels outside `e` beside its backed samples (-1 when none is in
+// the frame): the face. Far enough out that the blurred edge does not darken it; the median,
+// so that a seam or a corner of the body beside part of it does not move it. The greys are
+// appended to `states` past its n sample states, and removed again.
+double greyOutside(const cv::Mat& gray, const Ellipse& e, int n, std::vector<uint8_t>* states) {
+  const double out = std::clamp(0.1 * e.b, 3.0, 6.0);
   for (int k = 0; k < n; ++k) {
-    if (states[k] != kBacked) continue;
+    if ((*states)[k] != kBacked) continue;
     const double t = 2 * M_PI * k / n;
     const Eigen::Vector2d p = ellipsePoint(e, t) + out * ellipseNormal(e, t);
     const int x = cvRound(p.x()), y = cvRound(p.y());
     if (x < 0 || y < 0 || x >= gray.cols || y >= gray.rows) continue;
-    sum += gray.ptr<uchar>(y)[x];
-    ++count;
+    states->push_back(gray.ptr<uchar>(y)[x]);
   }
-  return count ? sum / count : -1.0;
+  if (static_cast<int>(states->size()) == n) return -1.0;
+  const auto middle = states->begin() + n + (states->size() - n) / 2;
+  std::nth_element(states->begin() + n, middle, states->end());
+  const double median = *middle;
+  states->resize(n);
+  return median;
 }
 
 // Mean grey of `gray` on `e` over the `len` samples (of `n`) from `first`: an occluder's grey
@@ -155,7 +158,8 @@ VisibleSupport visibleSupport(const EdgeMap& edges, const Ellipse& e, Polarity p
     return st[neighbour] == kOutside || crossedAt(edges, e, 2 * M_PI * k / n, options);
   };
   // The face's grey just outside the backed samples, against which an occluder must show.
-  const double face = options.minOccluderContrast > 0 ? greyOutside(edges.gray, e, st) : -1.0;
+  const double face =
+      options.minOccluderContrast > 0 ? greyOutside(edges.gray, e, n, states) : -1.0;
   auto covered = [&](int first, int len) {
     return face < 0 ||
            std::abs(greyAlong(edges.gray, e, n, first, len) - face) >= options.minOccluderContrast;

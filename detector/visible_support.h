@@ -40,7 +40,7 @@ struct VisibleSupportOptions {
   // face's just outside the backed part by at least this many grey levels: something else lies
   // over it. Where the face itself shows through (a crescent's bite, a partial circle's gap)
   // nothing hides the ellipse. 0 turns the test off.
-  double minOccluderContrast = 12.0;
+  double minOccluderContrast = 8.0;
   // Accepted when the visible part (in the frame, outside explained gaps) is at least this share
   // of the perimeter...
   double minVisibleShare = 0.5;
@@ -63,9 +63,9 @@ struct VisibleSupport {
 };
 
 // Samples the perimeter about once per pixel as perimeterSupport does, then explains its long
-// unbacked runs. `states` is scratch (one byte a sample), reused between calls. With
-// `minSupport` > 0 it returns early, gaps unexplained, when even explaining every long run would
-// leave the support below it.
+// unbacked runs. `states` is scratch (a byte a sample, and the face's greys), reused between calls.
+// With `minSupport` > 0 it returns early, gaps unexplained, when even explaining every long run
+// would leave the support below it.
 VisibleSupport visibleSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
                               const ValidationOptions& validation,
                               const VisibleSupportOptions& options, std::vector<uint8_t>* states,
