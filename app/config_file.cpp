@@ -90,6 +90,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"second_look", "grouping_share", &o.secondLook.groupingShare},
       {"second_look", "small_ring_share", &o.secondLook.smallRingShare},
       {"second_look", "replace_scale", &o.secondLook.replaceScale},
+      {"second_look", "near_miss_support", &o.secondLook.nearMissSupport},
       {"second_look", "require_partner", &o.secondLook.requirePartner},
       {"selection", "min_ring_semi_axis", &o.selection.minRingSemiAxis},
       {"selection", "partner_bonus", &o.selection.partnerBonus},

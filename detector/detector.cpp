@@ -14,6 +14,32 @@ using Clock = std::chrono::steady_clock;
 // Ring candidates backed along this share of the perimeter in the frame have no gap to explain.
 constexpr double kNothingToExplain = 0.95;
 
+// Mean grey of `gray` over 32 points of the ellipse scaled by `scale` about its centre (points
+// off the frame skipped; -1 when none is on it).
+double meanGreyAt(const cv::Mat& gray, const Ellipse& e, double scale) {
+  double sum = 0;
+  int count = 0;
+  for (int k = 0; k < 32; ++k) {
+    Ellipse s = e;
+    s.a *= scale;
+    s.b *= scale;
+    const Eigen::Vector2d p = ellipsePoint(s, 2 * M_PI * k / 32);
+    const int x = cvRound(p.x()), y = cvRound(p.y());
+    if (x < 0 || y < 0 || x >= gray.cols || y >= gray.rows) continue;
+    sum += gray.ptr<uchar>(y)[x];
+    ++count;
+  }
+  return count ? sum / count : -1.0;
+}
+
+// True when the ring's surroundings, 2.5 radii out, are darker than midway between its inside
+// and its face: a small bright-rimmed ellipse inside a hatch (a marker) rather than the ring.
+bool darkAround(const cv::Mat& gray, const Ellipse& e) {
+  const double inside = meanGreyAt(gray, e, 0.5), face = meanGreyAt(gray, e, 1.2);
+  const double around = meanGreyAt(gray, e, 2.5);
+  return around >= 0 && around < 0.5 * (inside + face);
+}
+
 // True when most of the ring face's outer edge (1.3x the ellipse) lies in a frame of `size`,
 // so that a partner could have been seen.
 bool faceInFrame(const Ellipse& e, cv::Size size) {
@@ -79,6 +105,9 @@ std::string SecondLookOptions::Check() const {
   }
   if (minArcLength < 3) return "second_look.min_arc_length must be >= 3";
   if (!(replaceScale >= 1)) return "second_look.replace_scale must be >= 1";
+  if (!(nearMissSupport >= 0 && nearMissSupport <= 1)) {
+    return "second_look.near_miss_support must be in [0, 1]";
+  }
   return "";
 }
 
@@ -107,6 +136,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   arcs_.points.clear();
   arcs_.arcs.clear();
   candidates_.clear();
+  largestNearMiss_ = 0;
   if (image.empty() || image.rows < 8 || image.cols < 8) return;
   if (const std::string reason = oversizeReason(image.size()); !reason.empty()) {
     throw std::length_error("frame too large (" + reason + ")");
@@ -134,8 +164,12 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
 
   const SecondLookOptions& look = options_.secondLook;
   const double shortSide = std::min(image.cols, image.rows);
-  const bool small =
-      !result.ellipses.empty() && result.ellipses[0].ellipse.a < look.smallRingShare * shortSide;
+  // A small first-look ring is looked past when darkness lies around it, or a far larger
+  // ellipse came close to passing.
+  const bool small = !result.ellipses.empty() &&
+                     result.ellipses[0].ellipse.a < look.smallRingShare * shortSide &&
+                     (darkAround(edges_.gray, result.ellipses[0].ellipse) ||
+                      largestNearMiss_ > look.replaceScale * result.ellipses[0].ellipse.a);
   if (mode == DetectMode::Ring && (result.ellipses.empty() || small) && look.enabled) {
     // A small ring may be a marker inside a faint hatch, or a port beside a ring whose shaded
     // side is faint: the second look may find the ring.
@@ -298,7 +332,12 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
     bool supported = mode_ == DetectMode::Ring && options_.visible.enabled
                          ? ringSupported(e, count, &c)
                          : wholeSupported(e, count, &c);
-    if (!supported && mode_ == DetectMode::Ring) supported = refitSupported(count, &c);
+    if (!supported && mode_ == DetectMode::Ring) {
+      if (c.support >= options_.secondLook.nearMissSupport) {
+        largestNearMiss_ = std::max(largestNearMiss_, e.a);
+      }
+      supported = refitSupported(count, &c);
+    }
     if (supported) {
       c.quality = candidateQuality(c.arcScore, c.support, c.tightSupport);
       for (int k = 0; k < count; ++k) c.arcs[k] = ids[k];

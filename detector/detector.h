@@ -51,9 +51,12 @@ struct SecondLookOptions {
   // The second look's grouping bounds (pairs, triplets, pair fits), as a share of the first's.
   double groupingShare = 0.25;
   // Also taken when the first look's ring is smaller than this share of the frame's short
-  // side: it may be a marker inside a hatch too faint for the first look, or a port beside a
-  // ring whose shaded side is.
+  // side and either darkness lies around it (it may be a marker inside a hatch too faint for
+  // the first look) or the first look rejected an ellipse over replaceScale times larger whose
+  // arcs fit and whose perimeter support reached nearMissSupport (it may be a port beside a
+  // ring whose shaded side was too faint).
   double smallRingShare = 0.12;
+  double nearMissSupport = 0.35;
   // The second look's ring then replaces the first's when it encloses it, or when it has a
   // concentric partner and a semi-major axis over this many times the first's.
   double replaceScale = 2.0;
@@ -192,6 +195,9 @@ class EllipseDetector {
   std::vector<std::pair<int, int>> ranges_;
   std::vector<DetectedEllipse> candidates_;
   std::vector<Eigen::Vector2d> refinePoints_;
+  // Semi-major axis of the largest ellipse of this frame's first look that had good arcs and
+  // some support but failed validation (SecondLookOptions::nearMissSupport).
+  double largestNearMiss_ = 0;
   PolygonScratch polygonScratch_;
   std::vector<uint8_t> sampleStates_;
   std::vector<int> magnitudeScratch_;
