@@ -66,6 +66,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"refit", "min_support", &o.refit.minSupport},
       {"refit", "gather_radius", &o.refit.gatherRadius},
       {"refit", "rounds", &o.refit.rounds},
+      {"refit", "max_other_polarity", &o.refit.maxOtherPolarity},
       {"visible", "enabled", &o.visible.enabled},
       {"visible", "min_whole_support", &o.visible.minWholeSupport},
       {"visible", "min_gap_share", &o.visible.minGapShare},

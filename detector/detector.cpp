@@ -304,6 +304,11 @@ bool EllipseDetector::refitSupported(int count, DetectedEllipse* c) {
   }
   c->arcScore = arcScore(arcs_.points, ranges_, e, validation_.inlierDistance);
   if (c->arcScore <= validation_.minArcScore) return false;
+  // The refit makes a neat ellipse of any round outline: one that is the other polarity along
+  // part of its perimeter (an arm's grey end against black space) is not a hatch's edge.
+  const Polarity other =
+      c->polarity == Polarity::DarkInside ? Polarity::BrightInside : Polarity::DarkInside;
+  if (perimeterSupport(edges_, e, other, validation_).support > ro.maxOtherPolarity) return false;
   c->ellipse = e;
   return options_.visible.enabled ? ringSupported(e, count, c) : wholeSupported(e, count, c);
 }

@@ -17,6 +17,9 @@ std::string RefitOptions::Check() const {
   if (!(minSupport >= 0 && minSupport <= 1)) return "refit.min_support must be in [0, 1]";
   if (gatherRadius < 1 || gatherRadius > 4) return "refit.gather_radius must be in [1, 4]";
   if (rounds < 1 || rounds > 10) return "refit.rounds must be in [1, 10]";
+  if (!(maxOtherPolarity >= 0 && maxOtherPolarity <= 1)) {
+    return "refit.max_other_polarity must be in [0, 1]";
+  }
   return "";
 }
 

@@ -40,6 +40,9 @@ struct RefitOptions {
   int gatherRadius = 2;
   // Rounds of gather-and-refit.
   int rounds = 3;
+  // The refit is dropped when more than this share of its perimeter is backed by edges of the
+  // other polarity.
+  double maxOtherPolarity = 0.05;
 
   std::string Check() const;
 };
