@@ -85,9 +85,15 @@ SearchCounts searchEdges(const LumaSampler& luma, cv::Size size, const Ellipse& 
   s->profile.resize(length);
   const double maxX = size.width - 1.001, maxY = size.height - 1.001;
   const float sign = static_cast<float>(polarity);
+  // ellipsePoint and ellipseNormal, with the axis angle's and each sample's cosine and sine taken
+  // once: the trigonometry was most of a search's cost.
+  const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
   for (int k = 0; k < counts.samples; ++k) {
     const double t = 2.0 * M_PI * k / counts.samples;
-    const Eigen::Vector2d p = ellipsePoint(e, t), n = ellipseNormal(e, t);
+    const double ct = std::cos(t), st = std::sin(t);
+    const double u = e.a * ct, v = e.b * st, nu = ct / e.a, nv = st / e.b;
+    const Eigen::Vector2d p(e.x + u * ca - v * sa, e.y + u * sa + v * ca);
+    const Eigen::Vector2d n = Eigen::Vector2d(nu * ca - nv * sa, nu * sa + nv * ca).normalized();
     const Eigen::Vector2d first = p - (range + 1) * n, last = p + (range + 1) * n;
     if (std::min(first.x(), last.x()) < 0 || std::min(first.y(), last.y()) < 0 ||
         std::max(first.x(), last.x()) > maxX || std::max(first.y(), last.y()) > maxY) {
@@ -221,6 +227,23 @@ bool searchAlongNormals(const cv::Mat& image, const Ellipse& predicted, Polarity
   out->arcCount = 4;
   fillArcs(scratch, polarity);
   return true;
+}
+
+int edgePointsAlongNormals(const cv::Mat& image, const Ellipse& found, Polarity polarity,
+                           double range, const ProfileSearchOptions& options,
+                           double inlierDistance, ProfileScratch* scratch) {
+  scratch->kept.clear();
+  if (image.depth() != CV_8U || image.channels() == 2 || image.channels() > 4) return 0;
+  if (image.cols < 8 || image.rows < 8 || !isProperEllipse(found)) return 0;
+  reserveOnce(scratch);
+  const int reach = std::clamp(static_cast<int>(std::ceil(range)), 1, kMaxRange);
+  searchEdges(LumaSampler(image), image.size(), found, polarity, reach, options, scratch);
+  Ellipse fitted;
+  if (scratch->points.size() < 6 || !fitTrimmed(scratch, inlierDistance, &fitted)) {
+    scratch->kept.clear();
+    return 0;
+  }
+  return static_cast<int>(scratch->kept.size());
 }
 
 }  // namespace dockring

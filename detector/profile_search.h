@@ -57,4 +57,12 @@ bool searchAlongNormals(const cv::Mat& image, const Ellipse& predicted, Polarity
                         const ValidationOptions& validation, ProfileScratch* scratch,
                         DetectedEllipse* out);
 
+// Edge points of an ellipse already found, for a fit that needs points rather than a decision
+// (the pose): one pass of the search above along the normals of `found`, `range` pixels either
+// side, trimmed to the inliers of its direct fit (within max(T_d, 3 x the median residual)).
+// The points are left in scratch->kept; returns how many (0 when the fit fails).
+int edgePointsAlongNormals(const cv::Mat& image, const Ellipse& found, Polarity polarity,
+                           double range, const ProfileSearchOptions& options,
+                           double inlierDistance, ProfileScratch* scratch);
+
 }  // namespace dockring

@@ -39,26 +39,35 @@ double bilinear(const cv::Mat& frame, const Eigen::Vector2d& p) {
          fy * ((1 - fx) * grey(frame, x, y + 1) + fx * grey(frame, x + 1, y + 1));
 }
 
-// Grey-level step from inside to outside across the circle of `radius` about `pose`, times
-// `sign` (+1: brighter inside), averaged per quarter of the circle, the weakest quarter's; NAN
-// when under half the samples are in the frame.
-double edgeStrength(const cv::Mat& gray, const CameraModel& camera, const CirclePose& pose,
+// One solution's circles concentric with the ring, in the camera frame: the point at angle t of
+// the circle of radius r is position + r (cos t u + sin t v), so its image needs only K position
+// and the images of u and v, taken once, and a table of the angles' cosines and sines.
+struct ConcentricCircles {
+  Eigen::Vector3d kPosition, kU, kV;
+  const std::vector<std::pair<double, double>>* cosSin;
+};
+
+ConcentricCircles circlesOf(const CameraModel& camera, const CirclePose& pose,
+                            const std::vector<std::pair<double, double>>& cosSin) {
+  const Eigen::Vector3d u = pose.normal.unitOrthogonal(), v = pose.normal.cross(u);
+  return {camera.K * pose.position, camera.K * u, camera.K * v, &cosSin};
+}
+
+// Grey-level step from inside to outside across the circle of `radius`, times `sign` (+1:
+// brighter inside), averaged per quarter of the circle, the weakest quarter's; NAN when under
+// half the samples are in the frame.
+double edgeStrength(const cv::Mat& gray, const CameraModel& camera, const ConcentricCircles& c,
                     double radius, double sign, const ConcentricChoiceOptions& o,
                     std::vector<Eigen::Vector2d>* scratch) {
-  const Eigen::Vector3d n = pose.normal;
-  const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
-  const Eigen::Matrix3d& k = camera.K;
   std::vector<Eigen::Vector2d>& pts = *scratch;
   pts.clear();
-  for (int i = 0; i < o.samples; ++i) {
-    const double t = 2 * M_PI * i / o.samples;
-    const Eigen::Vector3d d = std::cos(t) * u + std::sin(t) * v;
-    const Eigen::Vector3d x = pose.position + radius * d;
-    if (x.z() <= 0) return NAN;
-    const Eigen::Vector2d q = (k * x).hnormalized();
-    // The image of the radial direction, for the step across the edge.
-    const Eigen::Vector2d q2 = (k * (x + 1e-3 * radius * d)).hnormalized();
-    const Eigen::Vector2d out = (q2 - q).normalized();
+  for (const auto& [cosT, sinT] : *c.cosSin) {
+    const Eigen::Vector3d kd = cosT * c.kU + sinT * c.kV;  // K times the radial direction
+    const Eigen::Vector3d w = c.kPosition + radius * kd;
+    if (w.z() <= 0) return NAN;
+    const Eigen::Vector2d q = w.hnormalized();
+    // The image of the radial direction: d/dr of w.xy / w.z, up to the positive factor 1 / w.z^2.
+    const Eigen::Vector2d out = (kd.head<2>() * w.z() - w.head<2>() * kd.z()).normalized();
     pts.push_back(q - o.acrossPx * out);
     pts.push_back(q + o.acrossPx * out);
   }
@@ -85,7 +94,7 @@ double edgeStrength(const cv::Mat& gray, const CameraModel& camera, const Circle
 
 // The strongest concentric edge of `sign` (+1: brighter inside) one solution predicts, and the
 // radius share where it lies.
-double bestPartner(const cv::Mat& gray, const CameraModel& camera, const CirclePose& pose,
+double bestPartner(const cv::Mat& gray, const CameraModel& camera, const ConcentricCircles& circles,
                    double ringRadius, double ringPx, double sign, const ConcentricChoiceOptions& o,
                    double* share) {
   std::vector<Eigen::Vector2d> scratch;
@@ -95,7 +104,8 @@ double bestPartner(const cv::Mat& gray, const CameraModel& camera, const CircleP
   for (const auto& [lo, hi] :
        {std::pair(o.outerMin, o.outerMax), std::pair(o.innerMin, o.innerMax)}) {
     for (double s = lo; s <= hi; s += step) {
-      const double strength = edgeStrength(gray, camera, pose, s * ringRadius, sign, o, &scratch);
+      const double strength =
+          edgeStrength(gray, camera, circles, s * ringRadius, sign, o, &scratch);
       if (strength > best) {
         best = strength;
         *share = s;
@@ -129,9 +139,15 @@ ConcentricChoice choosePoseByPartner(const cv::Mat& frame, Polarity ring, const 
   if (separation(pose, options.outerMax * ringRadius, camera) < options.minSeparationPx) {
     return choice;
   }
+  std::vector<std::pair<double, double>> cosSin(options.samples);
+  for (int i = 0; i < options.samples; ++i) {
+    const double t = 2 * M_PI * i / options.samples;
+    cosSin[i] = {std::cos(t), std::sin(t)};
+  }
   for (int i = 0; i < 2; ++i) {
-    choice.strength[i] = bestPartner(frame, camera, pose.solutions[i].pose, ringRadius, ringPx,
-                                     sign, options, &choice.radiusShare[i]);
+    const ConcentricCircles circles = circlesOf(camera, pose.solutions[i].pose, cosSin);
+    choice.strength[i] = bestPartner(frame, camera, circles, ringRadius, ringPx, sign, options,
+                                     &choice.radiusShare[i]);
   }
   const int best = choice.strength[1] > choice.strength[0] ? 1 : 0;
   choice.separationPx = separation(pose, choice.radiusShare[best] * ringRadius, camera);

@@ -41,17 +41,17 @@ Eigen::Matrix<double, kParams, kParams> ellipseCovariance(const Ellipse& e,
   Eigen::MatrixXd j(n, kParams);
   double sumSq = 0;
   const Params p0 = toParams(e), h = steps();
-  for (int i = 0; i < n; ++i) sumSq += std::pow(rayDistance(e, pts[i]), 2);
+  // One-sided differences: a sigma needs two digits, and they halve the cost.
+  std::vector<double> base(n);
+  const EllipseFrame f0(e);
+  for (int i = 0; i < n; ++i) base[i] = f0.rayDistance(pts[i].x(), pts[i].y());
   for (int k = 0; k < kParams; ++k) {
-    Params plus = p0, minus = p0;
+    Params plus = p0;
     plus[k] += h[k];
-    minus[k] -= h[k];
-    const EllipseFrame fp(fromParams(plus)), fm(fromParams(minus));
-    for (int i = 0; i < n; ++i) {
-      j(i, k) = (fp.rayDistance(pts[i].x(), pts[i].y()) - fm.rayDistance(pts[i].x(), pts[i].y())) /
-                (2 * h[k]);
-    }
+    const EllipseFrame fp(fromParams(plus));
+    for (int i = 0; i < n; ++i) j(i, k) = (fp.rayDistance(pts[i].x(), pts[i].y()) - base[i]) / h[k];
   }
+  for (double d : base) sumSq += d * d;
   const double variance = sumSq / std::max(1, n - kParams);
   const Eigen::Matrix<double, kParams, kParams> info = j.transpose() * j;
   return variance * info.ldlt().solve(Eigen::Matrix<double, kParams, kParams>::Identity());
@@ -73,16 +73,14 @@ PoseSigma propagate(const Ellipse& e, const Eigen::Matrix<double, kParams, kPara
   Eigen::Matrix<double, 3, kParams> dPos, dNormal;
   Eigen::Matrix<double, 1, kParams> dRange;
   const Params p0 = toParams(e), h = steps();
-  for (int i = 0; i < kParams; ++i) {
-    Params plus = p0, minus = p0;
+  for (int i = 0; i < kParams; ++i) {  // one-sided, as in ellipseCovariance
+    Params plus = p0;
     plus[i] += h[i];
-    minus[i] -= h[i];
     const auto a = sameBranch(fromParams(plus), k, radius, pose);
-    const auto b = sameBranch(fromParams(minus), k, radius, pose);
-    if (!a || !b) return {NAN, Eigen::Vector3d::Constant(NAN), NAN};
-    dPos.col(i) = (a->position - b->position) / (2 * h[i]);
-    dNormal.col(i) = (a->normal - b->normal) / (2 * h[i]);
-    dRange(i) = (a->position.norm() - b->position.norm()) / (2 * h[i]);
+    if (!a) return {NAN, Eigen::Vector3d::Constant(NAN), NAN};
+    dPos.col(i) = (a->position - pose.position) / h[i];
+    dNormal.col(i) = (a->normal - pose.normal) / h[i];
+    dRange(i) = (a->position.norm() - pose.position.norm()) / h[i];
   }
   PoseSigma s;
   s.range = std::sqrt((dRange * cov * dRange.transpose())(0, 0));
@@ -139,13 +137,14 @@ std::optional<RingPose> estimateRingPose(const cv::Mat& frame, const DetectedEll
                                          const CameraModel& camera,
                                          const RingPoseOptions& options) {
   ProfileScratch scratch;
-  DetectedEllipse refit;
   ProfileSearchOptions profile;
-  profile.minSupport = 0;       // every point found counts: the detector already accepted the ring
-  profile.sampleSpacing = 3.0;  // 3 px: 200 points on a ring 200 px across
+  profile.sampleSpacing = 4.0;  // 4 px: 150 points on a ring 200 px across
+  // One pass about the detector's ellipse: it is already refined to sub-pixel, so the tracker's
+  // second, narrower pass about a first refit would find the same edges at twice the cost.
+  const ValidationOptions validation;
   std::vector<Eigen::Vector2d> points;
-  if (searchAlongNormals(frame, ring.ellipse, ring.polarity, options.searchRange, profile, {}, {},
-                         &scratch, &refit)) {
+  if (edgePointsAlongNormals(frame, ring.ellipse, ring.polarity, options.searchRange, profile,
+                             validation.inlierDistance, &scratch) > 0) {
     points = scratch.kept;
   }
   if (static_cast<int>(points.size()) < options.minPoints) {
