@@ -230,8 +230,8 @@ bool searchAlongNormals(const cv::Mat& image, const Ellipse& predicted, Polarity
 }
 
 int edgePointsAlongNormals(const cv::Mat& image, const Ellipse& found, Polarity polarity,
-                           double range, const ProfileSearchOptions& options,
-                           double inlierDistance, ProfileScratch* scratch) {
+                           double range, const ProfileSearchOptions& options, double inlierDistance,
+                           ProfileScratch* scratch) {
   scratch->kept.clear();
   if (image.depth() != CV_8U || image.channels() == 2 || image.channels() > 4) return 0;
   if (image.cols < 8 || image.rows < 8 || !isProperEllipse(found)) return 0;

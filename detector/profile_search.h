@@ -62,7 +62,7 @@ bool searchAlongNormals(const cv::Mat& image, const Ellipse& predicted, Polarity
 // side, trimmed to the inliers of its direct fit (within max(T_d, 3 x the median residual)).
 // The points are left in scratch->kept; returns how many (0 when the fit fails).
 int edgePointsAlongNormals(const cv::Mat& image, const Ellipse& found, Polarity polarity,
-                           double range, const ProfileSearchOptions& options,
-                           double inlierDistance, ProfileScratch* scratch);
+                           double range, const ProfileSearchOptions& options, double inlierDistance,
+                           ProfileScratch* scratch);
 
 }  // namespace dockring
