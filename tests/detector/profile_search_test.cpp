@@ -137,3 +137,26 @@ TEST_CASE("ProfileSearchOptions::Check names bad fields") {
   o.sampleSpacing = 0.5;
   CHECK(o.Check().find("sample_spacing") != std::string::npos);
 }
+
+TEST_CASE("edge points along the normals of a found ellipse lie on its boundary") {
+  const Ellipse ring{240, 180, 80, 50, 0.4};
+  Ellipse found = ring;  // as a detector reports it: a pixel or so off
+  found.x += 1.2;
+  found.a -= 0.8;
+  const cv::Mat image = ringImage(ring, 5);
+  dockring::ProfileScratch scratch;
+  const int n =
+      dockring::edgePointsAlongNormals(image, found, Polarity::DarkInside, 4, {}, 2.0, &scratch);
+  // One sample every 3 px of the 410 px perimeter, nearly all on the edge.
+  CHECK(n >= 120);
+  REQUIRE(static_cast<int>(scratch.kept.size()) == n);
+  const dockring::EllipseFrame truth(ring);
+  for (const Eigen::Vector2d& p : scratch.kept)
+    CHECK(std::abs(truth.rayDistance(p.x(), p.y())) < 0.6);
+  // The other polarity's boundary is not there, and a blank frame has none.
+  CHECK(dockring::edgePointsAlongNormals(image, found, Polarity::BrightInside, 4, {}, 2.0,
+                                         &scratch) == 0);
+  CHECK(dockring::edgePointsAlongNormals(cv::Mat(360, 480, CV_8UC1, cv::Scalar(90)), found,
+                                         Polarity::DarkInside, 4, {}, 2.0, &scratch) == 0);
+  CHECK(scratch.kept.empty());
+}
