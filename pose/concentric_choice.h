@@ -33,8 +33,9 @@ struct ConcentricChoiceOptions {
   double minRatio = 1.5;
   // The two solutions' predictions of the partner must lie this many pixels apart: closer, a
   // ring too small or too square on cannot tell them apart, and what edge lies a little off
-  // (blur, bolts, a seam) would decide.
-  double minSeparationPx = 1.5;
+  // (blur, bolts, a seam) would decide. Tuned on the seed-2 approach: 0.5 decides wrongly, 1.0
+  // resolves the far frames 1.5 left to chance (docs/pose.md).
+  double minSeparationPx = 1.0;
 
   std::string Check() const;
 };
