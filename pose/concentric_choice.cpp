@@ -101,16 +101,23 @@ double bestPartner(const cv::Mat& gray, const CameraModel& camera, const Concent
   double best = 0;
   *share = 0;
   const double step = o.stepPx / std::max(1.0, ringPx);
+  auto tryShare = [&](double s) {
+    const double strength = edgeStrength(gray, camera, circles, s * ringRadius, sign, o, &scratch);
+    if (strength > best) {
+      best = strength;
+      *share = s;
+    }
+  };
+  // Every other step, then the steps either side of the best: an edge's step response is wider
+  // than two steps, so its peak is not missed, at half the scan's cost.
   for (const auto& [lo, hi] :
        {std::pair(o.outerMin, o.outerMax), std::pair(o.innerMin, o.innerMax)}) {
-    for (double s = lo; s <= hi; s += step) {
-      const double strength =
-          edgeStrength(gray, camera, circles, s * ringRadius, sign, o, &scratch);
-      if (strength > best) {
-        best = strength;
-        *share = s;
-      }
-    }
+    for (double s = lo; s <= hi; s += 2 * step) tryShare(s);
+  }
+  const double coarse = *share;
+  if (coarse > 0) {
+    tryShare(coarse - step);
+    tryShare(coarse + step);
   }
   return best;
 }
