@@ -27,6 +27,37 @@ if(DOCKRING_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# The pure detector alone and its tests: what the arm64 cross build runs under qemu-user
+# (.ci/arm64.sh). Only OpenCV core and imgproc: Debian's arm64 imgcodecs and calib3d packages
+# cannot be installed beside the amd64 ones, so eval, synth and pose stay out of it.
+option(DOCKRING_CORE_ONLY "Build only the detector and the detector tests that need nothing else" OFF)
+if(DOCKRING_CORE_ONLY)
+  find_package(OpenCV 4 QUIET COMPONENTS core imgproc)
+  if(NOT OpenCV_FOUND)
+    # Debian's arm64 OpenCVConfig.cmake comes with libopencv-dev, which pulls the modules that
+    # clash with amd64's: the two libraries are imported from the module packages instead.
+    find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+    find_path(OPENCV_CONFIG_DIR opencv2/cvconfig.h
+      PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE}/opencv4 opencv4 REQUIRED)
+    foreach(module core imgproc)
+      find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
+      add_library(opencv_${module} SHARED IMPORTED)
+      set_target_properties(opencv_${module} PROPERTIES
+        IMPORTED_LOCATION ${OPENCV_${module}_LIBRARY}
+        INTERFACE_INCLUDE_DIRECTORIES "${OPENCV_INCLUDE_DIR};${OPENCV_CONFIG_DIR}")
+    endforeach()
+    message(STATUS "dockring: OpenCV core and imgproc: ${OPENCV_core_LIBRARY}")
+  endif()
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  add_subdirectory(detector)
+  if(DOCKRING_BUILD_TESTS)
+    enable_testing()
+    find_package(Catch2 2 REQUIRED)
+    add_subdirectory(tests)
+  endif()
+  return()
+endif()
+
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d
   OPTIONAL_COMPONENTS ximgproc)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

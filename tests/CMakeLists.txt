@@ -1,6 +1,10 @@
 include(Catch)
 set(DOCKRING_DATASETS_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets" CACHE PATH
   "The shared public data sets the tests read")
+if(DOCKRING_CORE_ONLY)
+  add_subdirectory(detector)
+  return()
+endif()
 # A sanitized plugin loaded into GStreamer's own (unsanitized) tools needs the runtimes loaded
 # first: the shell tests run gst-inspect-1.0 and gst-launch-1.0 under `env $DOCKRING_GST_TOOL_ENV`.
 set(DOCKRING_GST_TOOL_ENV "")

@@ -17,6 +17,7 @@
 // name is theirs alone, and the folder goes when they end: the tree and /tmp stay clean.
 // DOCKRING_TEST_OPENCV_THREADS=0 runs OpenCV's own loops on the calling thread: ThreadSanitizer
 // cannot see the joins of OpenCV's TBB pool, and reports races in what a loop leaves behind.
+// The arm64 run under qemu-user needs it too: there the pool never returns from its first loop.
 int main(int argc, char* argv[]) {
   namespace fs = std::filesystem;
   if (const char* threads = std::getenv("DOCKRING_TEST_OPENCV_THREADS")) {

@@ -1,13 +1,13 @@
-add_executable(detector_tests
+# The tests that need the detector alone (and Catch2): all that the arm64 build
+# (DOCKRING_CORE_ONLY) runs.
+set(DETECTOR_CORE_TESTS
   ../catch_main.cpp
   arcs_test.cpp
   coarse_search_test.cpp
-  detector_test.cpp
   edges_test.cpp
   ellipse_fit_test.cpp
   ellipse_geometry_test.cpp
   grouping_test.cpp
-  hard_cases_test.cpp
   hostile_input_test.cpp
   profile_search_test.cpp
   refinement_test.cpp
@@ -15,12 +15,19 @@ add_executable(detector_tests
   tracking_test.cpp
   validation_test.cpp
 )
-# dockring_synth draws the hard cases (hard_cases_test.cpp) with exact truth.
-target_link_libraries(detector_tests PRIVATE dockring_detector dockring_eval dockring_synth
-  Catch2::Catch2)
+if(DOCKRING_CORE_ONLY)
+  add_executable(detector_tests ${DETECTOR_CORE_TESTS})
+  target_link_libraries(detector_tests PRIVATE dockring_detector Catch2::Catch2)
+else()
+  # detector_test.cpp reads the public data sets (eval, imgcodecs); hard_cases_test.cpp draws
+  # the hard cases with exact truth (synth).
+  add_executable(detector_tests ${DETECTOR_CORE_TESTS} detector_test.cpp hard_cases_test.cpp)
+  target_link_libraries(detector_tests PRIVATE dockring_detector dockring_eval dockring_synth
+    Catch2::Catch2)
+  target_compile_definitions(detector_tests PRIVATE
+    DOCKRING_DEFAULT_DATASETS="${DOCKRING_DATASETS_DIR}")
+endif()
 target_include_directories(detector_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(detector_tests PRIVATE
-  DOCKRING_DEFAULT_DATASETS="${DOCKRING_DATASETS_DIR}")
 catch_discover_tests(detector_tests)
 
 # Counts every heap allocation by defining malloc and its kin: its own executable, and not under
