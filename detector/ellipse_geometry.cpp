@@ -112,6 +112,16 @@ bool conicToEllipse(const Conic& k, Ellipse* out) {
 EllipseFrame::EllipseFrame(const Ellipse& e)
     : x(e.x), y(e.y), a(e.a), b(e.b), ca(std::cos(e.angleRad)), sa(std::sin(e.angleRad)) {}
 
+Eigen::Vector2d EllipseFrame::point(double ct, double st) const {
+  const double u = a * ct, v = b * st;
+  return {x + u * ca - v * sa, y + u * sa + v * ca};
+}
+
+Eigen::Vector2d EllipseFrame::normal(double ct, double st) const {
+  const double nu = ct / a, nv = st / b;
+  return Eigen::Vector2d(nu * ca - nv * sa, nu * sa + nv * ca).normalized();
+}
+
 double EllipseFrame::rayDistance(double px, double py) const {
   const double dx = px - x, dy = py - y;
   const double u = ca * dx + sa * dy, v = -sa * dx + ca * dy;

@@ -54,6 +54,10 @@ struct EllipseFrame {
   explicit EllipseFrame(const Ellipse& e);
   // rayDistance() of point (px, py).
   double rayDistance(double px, double py) const;
+  // ellipsePoint() and ellipseNormal() at the parameter whose cosine and sine are ct and st:
+  // for loops over many points of one ellipse, the trigonometry taken once a point.
+  Eigen::Vector2d point(double ct, double st) const;
+  Eigen::Vector2d normal(double ct, double st) const;
 
   double x, y, a, b, ca, sa;  // centre, semi-axes, cos and sin of the angle
 };

@@ -85,15 +85,12 @@ SearchCounts searchEdges(const LumaSampler& luma, cv::Size size, const Ellipse& 
   s->profile.resize(length);
   const double maxX = size.width - 1.001, maxY = size.height - 1.001;
   const float sign = static_cast<float>(polarity);
-  // ellipsePoint and ellipseNormal, with the axis angle's and each sample's cosine and sine taken
-  // once: the trigonometry was most of a search's cost.
-  const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
+  // Each sample's cosine and sine taken once: the trigonometry was most of a search's cost.
+  const EllipseFrame frame(e);
   for (int k = 0; k < counts.samples; ++k) {
     const double t = 2.0 * M_PI * k / counts.samples;
     const double ct = std::cos(t), st = std::sin(t);
-    const double u = e.a * ct, v = e.b * st, nu = ct / e.a, nv = st / e.b;
-    const Eigen::Vector2d p(e.x + u * ca - v * sa, e.y + u * sa + v * ca);
-    const Eigen::Vector2d n = Eigen::Vector2d(nu * ca - nv * sa, nu * sa + nv * ca).normalized();
+    const Eigen::Vector2d p = frame.point(ct, st), n = frame.normal(ct, st);
     const Eigen::Vector2d first = p - (range + 1) * n, last = p + (range + 1) * n;
     if (std::min(first.x(), last.x()) < 0 || std::min(first.y(), last.y()) < 0 ||
         std::max(first.x(), last.x()) > maxX || std::max(first.y(), last.y()) > maxY) {

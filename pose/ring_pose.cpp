@@ -1,6 +1,7 @@
 #include "pose/ring_pose.h"
 
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Cholesky>
 
@@ -39,19 +40,21 @@ Eigen::Matrix<double, kParams, kParams> ellipseCovariance(const Ellipse& e,
                                                           const std::vector<Eigen::Vector2d>& pts) {
   const int n = static_cast<int>(pts.size());
   Eigen::MatrixXd j(n, kParams);
-  double sumSq = 0;
   const Params p0 = toParams(e), h = steps();
   // One-sided differences: a sigma needs two digits, and they halve the cost.
   std::vector<double> base(n);
+  double sumSq = 0;
   const EllipseFrame f0(e);
-  for (int i = 0; i < n; ++i) base[i] = f0.rayDistance(pts[i].x(), pts[i].y());
+  for (int i = 0; i < n; ++i) {
+    base[i] = f0.rayDistance(pts[i].x(), pts[i].y());
+    sumSq += base[i] * base[i];
+  }
   for (int k = 0; k < kParams; ++k) {
     Params plus = p0;
     plus[k] += h[k];
     const EllipseFrame fp(fromParams(plus));
     for (int i = 0; i < n; ++i) j(i, k) = (fp.rayDistance(pts[i].x(), pts[i].y()) - base[i]) / h[k];
   }
-  for (double d : base) sumSq += d * d;
   const double variance = sumSq / std::max(1, n - kParams);
   const Eigen::Matrix<double, kParams, kParams> info = j.transpose() * j;
   return variance * info.ldlt().solve(Eigen::Matrix<double, kParams, kParams>::Identity());
@@ -145,7 +148,7 @@ std::optional<RingPose> estimateRingPose(const cv::Mat& frame, const DetectedEll
   std::vector<Eigen::Vector2d> points;
   if (edgePointsAlongNormals(frame, ring.ellipse, ring.polarity, options.searchRange, profile,
                              validation.inlierDistance, &scratch) > 0) {
-    points = scratch.kept;
+    points = std::move(scratch.kept);
   }
   if (static_cast<int>(points.size()) < options.minPoints) {
     points = ellipseSamples(ring.ellipse, 90);
