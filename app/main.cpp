@@ -45,7 +45,7 @@ void installStopHandlers() {
 void addRunOptions(CLI::App* run, dockring::RunArgs* a) {
   run->add_option("--source", a->source,
                   "v4l2:/dev/videoN | aravis:ID | file:PATH | images:DIR|GLOB | "
-                  "synth:[seed=S,frames=N,negatives=K,loop]")
+                  "synth:[seed=S,frames=N,negatives=K,replay=R,loop]")
       ->capture_default_str();
   run->add_option("--detections", a->detectionsTo,
                   "One JSON line per processed frame to this file, and/or to udp://HOST:PORT"

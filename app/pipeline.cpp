@@ -1,6 +1,7 @@
 #include "app/pipeline.h"
 
 #include <algorithm>
+#include <condition_variable>
 #include <deque>
 #include <optional>
 #include <stdexcept>
@@ -13,6 +14,7 @@ namespace dockring {
 std::string PipelineOptions::Check() const {
   if (maxFrames < 0) return "the frame bound must not be negative";
   if (maxSeconds < 0) return "the duration must not be negative";
+  if (liveSlots < 1) return "the live mailbox needs at least one slot";
   if (track && mode != DetectMode::Ring) return "tracking follows the ring; it needs ring mode";
   const std::string problem = detector.Check();
   return problem.empty() ? tracking.Check() : problem;
@@ -25,6 +27,27 @@ using Clock = std::chrono::steady_clock;
 struct Captured {
   Frame frame;
   int64_t droppedSource = 0;  // total so far
+};
+
+// Opened once by one thread, waited for by another: the live capture's hold until the
+// detector has seen the first frame.
+class Gate {
+ public:
+  void open() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    open_ = true;
+    opened_.notify_all();
+  }
+  // Returns when the gate is open or `stopping` is set (checked every 100 ms).
+  void wait(const std::atomic<bool>& stopping) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!open_ && !stopping) opened_.wait_for(lock, std::chrono::milliseconds(100));
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable opened_;
+  bool open_ = false;
 };
 
 // Results on their way to the caller: bounded so a slow sink holds the detector back (live
@@ -111,12 +134,17 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
                        const std::function<bool(const FrameResult&)>& onResult,
                        const std::function<void(const PipelineStats&)>& onStats) {
   RunSummary summary;
-  Mailbox<Captured> mailbox(source.live());
+  Mailbox<Captured> mailbox(source.live(), static_cast<size_t>(options.liveSlots));
   ResultQueue results;
   std::atomic<bool> stopping{false};
   std::atomic<int64_t> framesIn{0}, droppedSource{0};
   std::string sourceError, detectError;
   bool sourceFailed = false;
+  // The detector's first frame sizes its buffers, and the first touch of that memory costs far
+  // more than a frame period on large frames (about 60 ms at 5 MP here), so a live source's next
+  // frame is read only once the first is done: the camera's own buffers hold what arrives
+  // meanwhile, where the mailbox would count the wait as a drop.
+  Gate firstFrameDone;
 
   std::thread capture([&] {
     while (!stopping) {
@@ -132,6 +160,7 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
       c.droppedSource = droppedSource += c.frame.droppedBefore;
       const int64_t n = ++framesIn;
       if (!mailbox.put(std::move(c))) break;
+      if (n == 1 && source.live()) firstFrameDone.wait(stopping);
       if (!source.live() && options.maxFrames > 0 && n >= options.maxFrames) break;
     }
     mailbox.close();
@@ -177,7 +206,9 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
       r.latencyMs = std::chrono::duration<double, std::milli>(r.done - r.frame.received).count();
       r.droppedPipeline = mailbox.overwritten();
       if (!results.push(std::move(r))) break;
+      firstFrameDone.open();
     }
+    firstFrameDone.open();
     results.close();
   });
 

@@ -41,6 +41,9 @@ struct PipelineOptions {
   int64_t maxFrames = 0;                    // stop after this many processed frames, 0 = no bound
   double maxSeconds = 0;                    // stop after this long, 0 = no bound
   bool keepArcs = true;                     // copy the frame's arcs into each result (for drawing)
+  // Live sources: frames that may wait for the detector. Two ride out one slow frame (a first
+  // frame, a fallback to the full search) at a cost of one frame period of latency, and only then.
+  int liveSlots = 2;
   const std::atomic<bool>* stop = nullptr;  // set elsewhere (a signal) to end the run
   // When set, newer detector options found here replace `detector` from the next frame on.
   const LiveDetectorOptions* liveDetector = nullptr;
@@ -61,7 +64,7 @@ struct FrameResult {
   std::chrono::steady_clock::time_point done;
   double latencyMs = 0;         // from leaving the source to the detection's end
   int64_t droppedSource = 0;    // frames the source lost so far (sequence gaps)
-  int64_t droppedPipeline = 0;  // frames overwritten in the mailbox so far
+  int64_t droppedPipeline = 0;  // frames dropped unread from the mailbox so far
   // With options.pose: one per reported ellipse (none where the cone gave no pose), the ring's
   // closing speed, and whether this frame first scaled the intrinsics to the frame's size.
   std::vector<std::optional<RingPose>> poses;

@@ -1,5 +1,6 @@
 #include "capture/synth_source.h"
 
+#include <algorithm>
 #include <sstream>
 #include <thread>
 
@@ -28,6 +29,7 @@ std::unique_ptr<SynthSource> SynthSource::open(const std::string& spec,
   approach.width = options.width > 0 ? options.width : 640;
   approach.height = options.height > 0 ? options.height : 480;
   bool loop = false;
+  long replay = 0;
   std::stringstream fields(spec);
   std::string field;
   while (std::getline(fields, field, ',')) {
@@ -46,8 +48,11 @@ std::unique_ptr<SynthSource> SynthSource::open(const std::string& spec,
       approach.frames = static_cast<int>(v);
     } else if (key == "negatives" && parseIntField(value, 0, 1000000, &v)) {
       approach.negatives = static_cast<int>(v);
+    } else if (key == "replay" && parseIntField(value, 1, 1000, &v)) {
+      replay = v;
     } else {
-      *error = "bad field '" + field + "' (expected seed=S, frames=N, negatives=K or loop)";
+      *error = "bad field '" + field +
+               "' (expected seed=S, frames=N, negatives=K, replay=R (1-1000) or loop)";
       return nullptr;
     }
   }
@@ -59,15 +64,30 @@ std::unique_ptr<SynthSource> SynthSource::open(const std::string& spec,
   source->sequence_ = std::make_unique<SynthSequence>(approach);
   source->fps_ = options.fps > 0 ? options.fps : 30.0;
   source->loop_ = loop;
+  source->replayCount_ = static_cast<int>(std::min<long>(replay, approach.frames));
+  for (int k = 0; k < source->replayCount_; ++k) {
+    source->replay_.push_back(source->sequence_->frame(source->approachIndex(k)));
+  }
   source->notes_.push_back("simulated approach " + std::to_string(approach.width) + "x" +
                            std::to_string(approach.height) + ", " +
                            std::to_string(approach.frames) + " frames, seed " +
-                           std::to_string(approach.seed) + (loop ? ", looping" : ""));
+                           std::to_string(approach.seed) +
+                           (replay > 0 ? ", replaying " + std::to_string(source->replayCount_) +
+                                             " of them"
+                                       : "") +
+                           (loop ? ", looping" : ""));
   return source;
 }
 
+int SynthSource::approachIndex(int64_t sequence) const {
+  const int64_t size = sequence_->size();
+  if (replayCount_ == 0) return static_cast<int>(sequence % size);
+  // Spread evenly over the approach, so that a short cycle still goes from far to near.
+  return static_cast<int>((sequence % replayCount_) * size / replayCount_);
+}
+
 std::optional<Ellipse> SynthSource::truth(int64_t sequence) const {
-  return sequence_->frame(static_cast<int>(sequence % sequence_->size())).truth;
+  return sequence_->frame(approachIndex(sequence)).truth;
 }
 
 ReadStatus SynthSource::read(Frame* frame) {
@@ -77,8 +97,14 @@ ReadStatus SynthSource::read(Frame* frame) {
   const auto due = started_ + std::chrono::duration_cast<std::chrono::nanoseconds>(
                                   std::chrono::duration<double>(next_ / fps_));
   std::this_thread::sleep_until(due);
-  const SynthFrame f = sequence_->frame(static_cast<int>(next_ % sequence_->size()));
-  frame->image = f.image;
+  if (replayCount_ == 0) {
+    frame->image = sequence_->frame(approachIndex(next_)).image;
+  } else {
+    // A copy, as a camera's driver hands over a fresh buffer: the stored frame stays untouched
+    // whatever the sinks draw on theirs.
+    const size_t k = static_cast<size_t>(next_ % replayCount_);
+    frame->image = replay_[k].image.clone();
+  }
   frame->sequence = next_;
   frame->timestamp = next_ / fps_;
   frame->clock = FrameClock::Simulated;

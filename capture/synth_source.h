@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "capture/frame_source.h"
 #include "synth/synth_sequence.h"
@@ -14,7 +15,10 @@ namespace dockring {
 class SynthSource : public FrameSource {
  public:
   // `spec` is what follows "synth:": empty, or comma-separated seed=S, frames=N, negatives=K,
-  // loop (start over at the end). Size and rate come from `options` (default 640x480, 30 fps).
+  // loop (start over at the end), replay=R (render R frames spread over the approach once, at
+  // open, and stream those in turn: rendering a 5 MP frame takes far longer than a camera's frame
+  // period, so this is how a fast camera is stood in for). Size and rate come from `options`
+  // (default 640x480, 30 fps).
   static std::unique_ptr<SynthSource> open(const std::string& spec, const SourceOptions& options,
                                            std::string* error);
 
@@ -27,7 +31,12 @@ class SynthSource : public FrameSource {
   std::optional<Ellipse> truth(int64_t sequence) const;
 
  private:
+  // The approach's frame index streamed as this sequence number.
+  int approachIndex(int64_t sequence) const;
+
   std::unique_ptr<SynthSequence> sequence_;
+  int replayCount_ = 0;              // R of replay=R (at most the approach's frames), else 0
+  std::vector<SynthFrame> replay_;  // the pre-rendered frames
   double fps_ = 30;
   bool loop_ = false;
   int64_t next_ = 0;

@@ -32,6 +32,20 @@ TEST_CASE("with a slow consumer the newest value wins and overwrites are counted
   CHECK(box.overwritten() > kPuts / 2);
 }
 
+TEST_CASE("a newest-wins mailbox of two slots keeps two unread values and drops the oldest",
+          "[mailbox]") {
+  Mailbox<int> box(/*newestWins=*/true, /*slots=*/2);
+  REQUIRE(box.put(1));
+  REQUIRE(box.put(2));
+  CHECK(box.overwritten() == 0);  // a single slot would have dropped 1 here
+  REQUIRE(box.put(3));
+  CHECK(box.overwritten() == 1);
+  CHECK(box.take() == std::optional<int>(2));  // oldest first, 1 the one dropped
+  CHECK(box.take() == std::optional<int>(3));
+  box.close();
+  CHECK_FALSE(box.take());
+}
+
 TEST_CASE("a lossless mailbox hands over every value in order", "[mailbox]") {
   Mailbox<int> box(/*newestWins=*/false);
   std::vector<int> taken;

@@ -30,6 +30,38 @@ TEST_CASE("the simulator streams its approach at the frame rate, with truth", "[
   CHECK(std::chrono::steady_clock::now() - start >= std::chrono::milliseconds(100));
 }
 
+TEST_CASE("replay streams a few pre-rendered frames spread over the approach, with their truth",
+          "[synth_source]") {
+  SourceOptions o;
+  o.width = 160;
+  o.height = 120;
+  o.fps = 200;
+  std::string error;
+  auto source = SynthSource::open("seed=3,frames=40,replay=4,loop", o, &error);
+  REQUIRE(source);
+  CHECK(source->frameCount() == -1);
+  std::vector<cv::Mat> images;
+  std::vector<double> radii;
+  Frame f;
+  for (int i = 0; i < 8; ++i) {
+    REQUIRE(source->read(&f) == ReadStatus::Frame);
+    CHECK(f.sequence == i);
+    images.push_back(f.image);
+    const std::optional<Ellipse> truth = source->truth(f.sequence);
+    REQUIRE(truth);
+    radii.push_back(truth->a);
+  }
+  // The cycle repeats every four frames, each a copy of its own (sinks may draw on theirs).
+  for (int i = 0; i < 4; ++i) {
+    CHECK(cv::norm(images[i], images[i + 4], cv::NORM_INF) == 0);
+    CHECK(images[i].data != images[i + 4].data);
+    CHECK(radii[i] == radii[i + 4]);
+  }
+  // The four are frames 0, 10, 20, 30 of the approach: the ring grows from one to the next.
+  for (int i = 1; i < 4; ++i) CHECK(radii[i] > 1.3 * radii[i - 1]);
+  CHECK(cv::norm(images[0], images[1], cv::NORM_INF) > 0);
+}
+
 TEST_CASE("bad simulator fields are refused", "[synth_source]") {
   std::string error;
   CHECK_FALSE(SynthSource::open("frames=0", {}, &error));
@@ -37,6 +69,8 @@ TEST_CASE("bad simulator fields are refused", "[synth_source]") {
   CHECK_FALSE(SynthSource::open("colour=red", {}, &error));
   CHECK_FALSE(SynthSource::open("frames=3,negatives=4", {}, &error));
   CHECK(error == "negatives exceed frames");
+  CHECK_FALSE(SynthSource::open("replay=0", {}, &error));
+  CHECK(error.find("bad field 'replay=0'") == 0);
 }
 
 }  // namespace dockring
