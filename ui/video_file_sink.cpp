@@ -1,6 +1,7 @@
 #include "ui/video_file_sink.h"
 
 #include <cmath>
+#include <cstring>
 
 #include <opencv2/imgproc.hpp>
 
@@ -35,6 +36,21 @@ struct VideoFileSink::Encoder {
 };
 
 namespace {
+
+// Copies OpenCV's I420 layout (the w x h Y plane, then the w/2 x h/2 U and V planes, all
+// contiguous) into the frame's three planes, whose rows may be padded.
+void copyI420(const cv::Mat& planar, cv::Size size, AVFrame* frame) {
+  const int w = size.width, h = size.height;
+  const uint8_t* src = planar.data;
+  for (int y = 0; y < h; ++y) std::memcpy(frame->data[0] + y * frame->linesize[0], src + y * w, w);
+  src += static_cast<size_t>(w) * h;
+  for (int plane = 1; plane <= 2; ++plane) {
+    for (int y = 0; y < h / 2; ++y) {
+      std::memcpy(frame->data[plane] + y * frame->linesize[plane], src + y * (w / 2), w / 2);
+    }
+    src += static_cast<size_t>(w / 2) * (h / 2);
+  }
+}
 
 std::string avError(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {0};
@@ -96,7 +112,11 @@ bool VideoFileSink::start(cv::Size size) {
   if (e.format->oformat->flags & AVFMT_GLOBALHEADER) e.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* codecOptions = nullptr;
   if (h264) {
-    av_dict_set(&codecOptions, "preset", "veryfast", 0);
+    // Above 1080p30's pixel rate (a 5-12 MP camera) x264's veryfast cannot keep up on two cores
+    // (17.6 of 30 fps at 2448x2048): ultrafast does, for larger files.
+    const double pixelRate = double(size.width) * size.height * fps_;
+    av_dict_set(&codecOptions, "preset", pixelRate > 1920.0 * 1080 * 30 ? "ultrafast" : "veryfast",
+                0);
     // No B-frames or look-ahead: a frame is written as it comes (what a live monitor wants),
     // and the encoder holds a few frames instead of dozens (about 100 MB less at 1280x720).
     av_dict_set(&codecOptions, "tune", "zerolatency", 0);
@@ -117,11 +137,13 @@ bool VideoFileSink::start(cv::Size size) {
   av_dict_free(&muxOptions);
   if (rc < 0) return failed("writing", rc);
   e.headerWritten = true;
-  e.scaler = sws_getContext(size.width, size.height, AV_PIX_FMT_BGR24, size.width, size.height,
-                            pixels, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  if (!h264) {
+    e.scaler = sws_getContext(size.width, size.height, AV_PIX_FMT_BGR24, size.width, size.height,
+                              pixels, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  }
   e.frame = av_frame_alloc();
   e.packet = av_packet_alloc();
-  if (e.scaler == nullptr || e.frame == nullptr || e.packet == nullptr)
+  if ((!h264 && e.scaler == nullptr) || e.frame == nullptr || e.packet == nullptr)
     return failed("opening", AVERROR(ENOMEM));
   e.frame->format = pixels;
   e.frame->width = size.width;
@@ -167,10 +189,17 @@ bool VideoFileSink::encode(const cv::Mat& bgr) {
   Encoder& e = *encoder_;
   int rc = av_frame_make_writable(e.frame);
   if (rc < 0) return failed("encoding for", rc);
-  const cv::Mat continuous = bgr.isContinuous() ? bgr : bgr.clone();
-  const uint8_t* planes[1] = {continuous.data};
-  const int strides[1] = {static_cast<int>(continuous.step)};
-  sws_scale(e.scaler, planes, strides, 0, size_.height, e.frame->data, e.frame->linesize);
+  if (format_ == VideoFileFormat::H264Mp4) {
+    // OpenCV's conversion runs on every core, swscale's on one: 1.5 against 5 ms at 5 MP, time
+    // the caller's thread needs at a 5 MP camera's 30 fps.
+    cv::cvtColor(bgr, planar_, cv::COLOR_BGR2YUV_I420);
+    copyI420(planar_, size_, e.frame);
+  } else {
+    const cv::Mat continuous = bgr.isContinuous() ? bgr : bgr.clone();
+    const uint8_t* planes[1] = {continuous.data};
+    const int strides[1] = {static_cast<int>(continuous.step)};
+    sws_scale(e.scaler, planes, strides, 0, size_.height, e.frame->data, e.frame->linesize);
+  }
   e.frame->pts = frames_;
   rc = avcodec_send_frame(e.codec, e.frame);
   if (rc < 0) return failed("encoding for", rc);

@@ -56,6 +56,7 @@ class VideoFileSink : public FrameSink {
   std::unique_ptr<Encoder> encoder_;
   cv::Size size_;
   cv::Mat fitted_;
+  cv::Mat planar_;  // the frame in I420, for H.264
   int64_t frames_ = 0;
   bool closed_ = false;
   std::string note_;
