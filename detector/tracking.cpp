@@ -19,6 +19,16 @@ void addTimes(const StageTimes& spent, StageTimes* ms) {
   ms->total += spent.total;
 }
 
+// The axis direction's change a frame from `before` to `now`, `gap` frames apart; none when
+// either is nearly a circle, whose axis direction means nothing.
+double turnPerFrame(const Ellipse& before, const Ellipse& now, int gap) {
+  constexpr double kMinFlattening = 0.1;
+  if (1 - before.b / before.a < kMinFlattening || 1 - now.b / now.a < kMinFlattening) return 0;
+  // Axis directions are defined modulo pi: the change is taken in (-pi/2, pi/2].
+  const double turn = std::remainder(now.angleRad - before.angleRad, M_PI);
+  return std::clamp(turn / gap, -0.5, 0.5);
+}
+
 }  // namespace
 
 std::string TrackingOptions::Check() const {
@@ -31,9 +41,14 @@ std::string TrackingOptions::Check() const {
   if (!(profileRangeShare >= 0 && profileRangeShare <= 1))
     return "tracking.profile_range_share must be in [0, 1]";
   if (minProfileRange < 1) return "tracking.min_profile_range must be >= 1";
+  if (!(profileMoveShare >= 0 && profileMoveShare <= 2))
+    return "tracking.profile_move_share must be in [0, 2]";
+  if (!(maxMoveShare >= 0 && maxMoveShare <= 1)) return "tracking.max_move_share must be in [0, 1]";
   if (!(minWindowSupport >= 0 && minWindowSupport <= 1))
     return "tracking.min_window_support must be in [0, 1]";
   if (missesBeforeFullSearch < 0) return "tracking.misses_before_full_search must be >= 0";
+  if (!(maxCheapWindowShare >= 0 && maxCheapWindowShare <= 1))
+    return "tracking.max_cheap_window_share must be in [0, 1]";
   return profile.Check();
 }
 
@@ -55,25 +70,35 @@ void RingTracker::setDetectorOptions(const DetectorOptions& options) {
   detector_ = EllipseDetector(options);
 }
 
-std::optional<Ellipse> RingTracker::predictRing() const {
+bool RingTracker::sameTrack(const Ellipse& previous, const Ellipse& next, int frames,
+                            cv::Size frame) const {
+  const double reach =
+      std::max(previous.a, options_.maxMoveShare * std::min(frame.width, frame.height));
+  return std::abs(std::log(next.a / previous.a)) <= frames * std::log(options_.maxSizeChange) &&
+         std::hypot(next.x - previous.x, next.y - previous.y) <= frames * reach;
+}
+
+std::optional<Ellipse> RingTracker::predictRing(cv::Size frame) const {
   // Only a confirmed track is followed: two rings in a row of about one size and place. A single
   // wrong answer (a marker inside the hatch) then cannot steer the next search. A confirmed
-  // track that misses is still looked for where it was, for a few frames.
+  // track that misses is still looked for, for a few frames.
   if (!last_ || !beforeLast_ || missed_ > options_.coastFrames) return std::nullopt;
-  if (std::abs(std::log(last_->a / beforeLast_->a)) > std::log(options_.maxSizeChange) ||
-      std::hypot(last_->x - beforeLast_->x, last_->y - beforeLast_->y) > last_->a) {
-    return std::nullopt;
-  }
+  if (!sameTrack(*beforeLast_, *last_, gap_, frame)) return std::nullopt;
+  // Constant velocity and constant scale rate per frame, carried over the frames missed since
+  // (the camera keeps closing while a glint hides the ring), the growth clamped against outliers.
+  const int ahead = missed_ + 1;
   Ellipse p = *last_;
-  if (missed_ == 0) {
-    // Constant velocity and constant scale rate per frame, the growth clamped against outliers.
-    p.x += (last_->x - beforeLast_->x) / gap_;
-    p.y += (last_->y - beforeLast_->y) / gap_;
-    const double growth = std::clamp(std::pow(last_->a / beforeLast_->a, 1.0 / gap_), 0.8, 1.25);
-    p.a *= growth;
-    p.b *= growth;
-  }
-  return p;
+  p.x += ahead * (last_->x - beforeLast_->x) / gap_;
+  p.y += ahead * (last_->y - beforeLast_->y) / gap_;
+  auto growth = [&](double now, double before) {
+    return std::pow(std::clamp(std::pow(now / before, 1.0 / gap_), 0.8, 1.25), ahead);
+  };
+  p.a *= growth(last_->a, beforeLast_->a);
+  // The axes grow apart and the ellipse turns as the ring's tilt changes (20 degrees a frame
+  // on a fast approach): without that a tilted ring's boundary leaves the normals' reach.
+  p.b *= growth(last_->b, beforeLast_->b);
+  p.angleRad += ahead * turnPerFrame(*beforeLast_, *last_, gap_);
+  return canonicalEllipse(p);
 }
 
 std::optional<cv::Rect> RingTracker::predictWindow(const Ellipse& p, cv::Size frame) const {
@@ -91,6 +116,11 @@ std::optional<cv::Rect> RingTracker::predictWindow(const Ellipse& p, cv::Size fr
     return std::nullopt;
   }
   return window;
+}
+
+bool RingTracker::cheapWindow(const Ellipse& p, cv::Size frame) const {
+  const std::optional<cv::Rect> window = predictWindow(p, frame);
+  return window && window->area() <= options_.maxCheapWindowShare * frame.area();
 }
 
 bool RingTracker::sizeAgrees(double a, double predictedA) const {
@@ -118,8 +148,10 @@ cv::Point RingTracker::arcsOffset() const {
 }
 
 bool RingTracker::searchProfile(const cv::Mat& frame, const Ellipse& p, Detection* result) {
-  const double range =
-      (options_.profileRangeShare * p.a + options_.minProfileRange) * (1.0 + 0.5 * missed_);
+  const double move = std::hypot(last_->x - beforeLast_->x, last_->y - beforeLast_->y) / gap_;
+  const double range = (options_.profileRangeShare * p.a + options_.minProfileRange +
+                        options_.profileMoveShare * move) *
+                       (1.0 + 0.5 * missed_);
   result->ellipses.resize(1);
   DetectedEllipse& found = result->ellipses[0];
   const DetectorOptions& d = detector_.options();
@@ -162,7 +194,7 @@ Detection RingTracker::track(const cv::Mat& frame) {
 void RingTracker::track(const cv::Mat& frame, Detection* out) {
   Detection& result = *out;
   const auto start = std::chrono::steady_clock::now();
-  const std::optional<Ellipse> predicted = predictRing();
+  const std::optional<Ellipse> predicted = predictRing(frame.size());
   const bool refresh = ++sinceFullSearch_ >= options_.fullSearchEvery;
   window_ = cv::Rect();
   result.ellipses.clear();
@@ -172,7 +204,9 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
     answeredBy_ = TrackSearch::Profile;
     found = searchProfile(frame, *predicted, &result);
     // A coasting track does not try the window: see TrackingOptions::coastFrames.
-    if (!found && missed_ == 0 && profileScratch_.support >= options_.minWindowSupport) {
+    if (!found && missed_ == 0 &&
+        (profileScratch_.support >= options_.minWindowSupport ||
+         cheapWindow(*predicted, frame.size()))) {
       answeredBy_ = TrackSearch::Window;
       found = searchWindow(frame, *predicted, &result);
     }
@@ -197,10 +231,14 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   if (!result.ellipses.empty()) {
     // Found about a coasting track's prediction: the track goes on. Found by the full search
-    // after misses: a new track, to be confirmed by the next frame.
-    beforeLast_ = missed_ == 0 || answeredBy_ != TrackSearch::Full ? last_ : std::nullopt;
+    // after misses: the same track when it lies where the track could have gone, else a new
+    // one, to be confirmed by the next frame.
+    const Ellipse& ring = result.ellipses.front().ellipse;
+    const bool continues = missed_ == 0 || answeredBy_ != TrackSearch::Full ||
+                           (last_ && sameTrack(*last_, ring, missed_ + 1, frame.size()));
+    beforeLast_ = continues ? last_ : std::nullopt;
     gap_ = missed_ + 1;
-    last_ = result.ellipses.front().ellipse;
+    last_ = ring;
     missed_ = 0;
   } else {
     ++missed_;

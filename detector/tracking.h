@@ -30,8 +30,15 @@ struct TrackingOptions {
   // side of the prediction (plus minProfileRange pixels): room for the motion model's error.
   double profileRangeShare = 0.1;
   int minProfileRange = 4;
-  // After the ring was missed, its last place is still searched along the normals for this many
-  // frames (blur, a glint, a frame without it), the reach growing by half each frame; only a
+  // ...plus this share of the ring's last move a frame: the motion model's error grows with
+  // the motion.
+  double profileMoveShare = 0.25;
+  // Two rings a frame apart are one track when the second lies within the larger of the first's
+  // semi-major axis and this share of the frame's short side of it: a ring's image motion grows
+  // with the frame (a small ring at 5 MP moves further a frame than its own size).
+  double maxMoveShare = 0.05;
+  // After the ring was missed, its predicted place is still searched along the normals for this
+  // many frames (blur, a glint, a frame without it), the reach growing by half each frame; only a
   // fresh track also tries the window, which could lock a coasting track onto the hatch marker.
   int coastFrames = 2;
   // A confirmed track that both searches about the prediction missed waits this many frames
@@ -39,9 +46,12 @@ struct TrackingOptions {
   // heavy blur) then costs only the cheap searches; a ring that jumped is found a frame later.
   int missesBeforeFullSearch = 1;
   ProfileSearchOptions profile;
-  // The window is searched only when the normals backed at least this share of their fit: a
-  // ring partly hidden does, a frame without the ring (most misses) does not.
+  // The window is searched only when the normals backed at least this share of their fit (a
+  // ring partly hidden does, a frame without the ring, most misses, does not), or when it
+  // covers at most maxCheapWindowShare of the frame: a small ring that moved further than
+  // predicted, whose window costs little to search even on a frame without it.
   double minWindowSupport = 0.3;
+  double maxCheapWindowShare = 0.05;
 
   std::string Check() const;
 };
@@ -86,7 +96,11 @@ class RingTracker {
 
   // Where the next frame's ring is expected: a confirmed track's constant-velocity and
   // constant-growth step per frame, or where it was while the track coasts; none without one.
-  std::optional<Ellipse> predictRing() const;
+  std::optional<Ellipse> predictRing(cv::Size frame) const;
+  // Whether `next`, `frames` frames after `previous`, is the same ring.
+  // Whether the window about `p` is small enough to search on any miss.
+  bool cheapWindow(const Ellipse& p, cv::Size frame) const;
+  bool sameTrack(const Ellipse& previous, const Ellipse& next, int frames, cv::Size frame) const;
 
   // The detector of the last detection (full frame or window).
   const EllipseDetector& detector() const { return detector_; }

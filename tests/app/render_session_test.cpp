@@ -127,6 +127,8 @@ TEST_CASE("a tracked frame of the MP4 shows each quarter's arcs beside the ellip
     const auto& line = lines[0][i];
     const auto bare = bareAt.find(line["sequence"].get<int64_t>());
     if (line["search"] != "profile" || line["ellipses"].empty() || bare == bareAt.end()) continue;
+    // A ring partly hidden (the simulator's occluders) has no points in the hidden quarters.
+    if (line["ellipses"][0]["visible_share"].get<double>() < 0.95) continue;
     INFO("frame " << i);
     ++tracked;
     for (const ArcQuadrant q :

@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include "detector/tracking.h"
@@ -136,10 +138,43 @@ TEST_CASE("after a missed frame the velocity is per frame, not per answer") {
   const auto d = tracker.track(ringFrame(ring));
   REQUIRE(d.ellipses.size() == 1);
   CHECK(tracker.answeredBy() == TrackSearch::Profile);
-  const auto next = tracker.predictRing();
+  const auto next = tracker.predictRing({640, 480});
   REQUIRE(next);
   CHECK(next->x == Approx(d.ellipses[0].ellipse.x + 5).margin(0.5));
   CHECK(next->a == Approx(d.ellipses[0].ellipse.a).margin(0.5));
+}
+
+TEST_CASE("a small ring moving further a frame than its own size stays on the cheap searches") {
+  dockring::RingTracker tracker;
+  // 18 px a frame, its semi-major axis 14 px: within 5 % of the frame's short side (24 px).
+  Ellipse ring{120, 150, 14, 11, 0.4};
+  for (int i = 0; i < 8; ++i, ring.x += 15, ring.y += 10) {
+    const auto d = tracker.track(ringFrame(ring));
+    INFO("frame " << i);
+    REQUIRE(d.ellipses.size() == 1);
+    CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.85);
+    if (i >= 2) CHECK(tracker.answeredBy() != TrackSearch::Full);
+  }
+}
+
+TEST_CASE("a tilted ring's turn and its minor axis' own growth are predicted") {
+  dockring::RingTracker tracker;
+  // The tilt changing: the ellipse turns 20 degrees a frame and fills out, its major axis kept.
+  Ellipse ring{320, 240, 110, 40, 0.2};
+  for (int i = 0; i < 5; ++i) {
+    const auto d = tracker.track(ringFrame(ring));
+    INFO("frame " << i);
+    REQUIRE(d.ellipses.size() == 1);
+    CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
+    if (i >= 2) CHECK(tracker.answeredBy() == TrackSearch::Profile);
+    ring.angleRad += 20 * M_PI / 180;
+    ring.b *= 1.06;
+  }
+  const auto next = tracker.predictRing({640, 480});
+  REQUIRE(next);
+  CHECK(std::abs(std::remainder(next->angleRad - ring.angleRad, M_PI)) < 2 * M_PI / 180);
+  CHECK(next->b == Approx(ring.b).margin(1.5));
+  CHECK(next->a == Approx(ring.a).margin(1.5));
 }
 
 TEST_CASE("an answer along the normals matches the full search and brings its points as arcs") {
@@ -198,6 +233,15 @@ TEST_CASE("TrackingOptions::Check names bad fields") {
   o = {};
   o.minWindowSupport = 1.5;
   CHECK(o.Check().find("min_window_support") != std::string::npos);
+  o = {};
+  o.maxMoveShare = -0.1;
+  CHECK(o.Check().find("max_move_share") != std::string::npos);
+  o = {};
+  o.profileMoveShare = 3;
+  CHECK(o.Check().find("profile_move_share") != std::string::npos);
+  o = {};
+  o.maxCheapWindowShare = 2;
+  CHECK(o.Check().find("max_cheap_window_share") != std::string::npos);
   o = {};
   o.profile.minContrast = 0;
   CHECK(o.Check().find("profile_search.min_contrast") != std::string::npos);
