@@ -43,6 +43,9 @@ std::string TrackingOptions::Check() const {
   if (minProfileRange < 1) return "tracking.min_profile_range must be >= 1";
   if (!(profileMoveShare >= 0 && profileMoveShare <= 2))
     return "tracking.profile_move_share must be in [0, 2]";
+  if (!(firmProfileSupport >= 0 && firmProfileSupport <= 1))
+    return "tracking.firm_profile_support must be in [0, 1]";
+  if (!(weakProfileSizeChange >= 1)) return "tracking.weak_profile_size_change must be >= 1";
   if (!(maxMoveShare >= 0 && maxMoveShare <= 1)) return "tracking.max_move_share must be in [0, 1]";
   if (!(minWindowSupport >= 0 && minWindowSupport <= 1))
     return "tracking.min_window_support must be in [0, 1]";
@@ -158,6 +161,8 @@ bool RingTracker::searchProfile(const cv::Mat& frame, const Ellipse& p, Detectio
   if (!searchAlongNormals(frame, p, Polarity::DarkInside, range, options_.profile, d.fit,
                           d.validation, &profileScratch_, &found) ||
       !sizeAgrees(found.ellipse.a, p.a) ||
+      (found.support < options_.firmProfileSupport &&
+       std::abs(std::log(found.ellipse.a / p.a)) > std::log(options_.weakProfileSizeChange)) ||
       std::hypot(found.ellipse.x - p.x, found.ellipse.y - p.y) > range) {
     result->ellipses.clear();
     return false;

@@ -30,6 +30,11 @@ struct TrackingOptions {
   // side of the prediction (plus minProfileRange pixels): room for the motion model's error.
   double profileRangeShare = 0.1;
   int minProfileRange = 4;
+  // An answer along the normals backed by less than this share of its samples (a ring partly
+  // hidden, or texture that happens to rise where the ring was) must keep the predicted size
+  // within weakProfileSizeChange: a hidden ring keeps its size, a fit to texture rarely does.
+  double firmProfileSupport = 0.9;
+  double weakProfileSizeChange = 1.1;
   // ...plus this share of the ring's last move a frame: the motion model's error grows with
   // the motion.
   double profileMoveShare = 0.25;

@@ -196,6 +196,32 @@ TEST_CASE("an answer along the normals matches the full search and brings its po
   CHECK(std::string(dockring::trackSearchName(tracker.answeredBy())) == "profile");
 }
 
+TEST_CASE("a weakly backed answer along the normals must keep the predicted size") {
+  const Ellipse ring{300, 240, 70, 55, 0.5};
+  // The ring's right fifth hidden by a panel: the normals back about 80 % of the fit.
+  auto hiddenFrame = [](const Ellipse& e) {
+    cv::Mat frame = ringFrame(e);
+    cv::rectangle(frame, cv::Point(int(e.x + 0.81 * e.a), 0), cv::Point(639, 479), cv::Scalar(70),
+                  cv::FILLED);
+    return frame;
+  };
+  for (const double scale : {1.0, 1.14}) {
+    INFO("scale " << scale);
+    dockring::RingTracker tracker;
+    for (int i = 0; i < 3; ++i) tracker.track(ringFrame(ring));
+    REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
+    Ellipse grown = ring;
+    grown.a *= scale;
+    grown.b *= scale;
+    tracker.track(hiddenFrame(grown));
+    if (scale == 1.0) {
+      CHECK(tracker.answeredBy() == TrackSearch::Profile);  // a hidden ring keeps its size
+    } else {
+      CHECK(tracker.answeredBy() != TrackSearch::Profile);  // 14 % off: not on weak support
+    }
+  }
+}
+
 TEST_CASE("a partly hidden ring is found in the predicted window, in full-frame coordinates") {
   dockring::RingTracker tracker;
   dockring::EllipseDetector full;
