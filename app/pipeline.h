@@ -38,9 +38,9 @@ struct PipelineOptions {
   bool track = true;  // ring mode: search around the last ring first (RingTracker)
   DetectorOptions detector;
   TrackingOptions tracking;
-  int64_t maxFrames = 0;                    // stop after this many processed frames, 0 = no bound
-  double maxSeconds = 0;                    // stop after this long, 0 = no bound
-  bool keepArcs = true;                     // copy the frame's arcs into each result (for drawing)
+  int64_t maxFrames = 0;  // stop after this many processed frames, 0 = no bound
+  double maxSeconds = 0;  // stop after this long, 0 = no bound
+  bool keepArcs = true;   // copy the frame's arcs into each result (for drawing)
   // Live sources: frames that may wait for the detector. Two ride out one slow frame (a first
   // frame, a fallback to the full search) at a cost of one frame period of latency, and only then.
   int liveSlots = 2;
