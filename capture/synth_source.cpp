@@ -68,14 +68,12 @@ std::unique_ptr<SynthSource> SynthSource::open(const std::string& spec,
   for (int k = 0; k < source->replayCount_; ++k) {
     source->replay_.push_back(source->sequence_->frame(source->approachIndex(k)));
   }
-  source->notes_.push_back("simulated approach " + std::to_string(approach.width) + "x" +
-                           std::to_string(approach.height) + ", " +
-                           std::to_string(approach.frames) + " frames, seed " +
-                           std::to_string(approach.seed) +
-                           (replay > 0 ? ", replaying " + std::to_string(source->replayCount_) +
-                                             " of them"
-                                       : "") +
-                           (loop ? ", looping" : ""));
+  source->notes_.push_back(
+      "simulated approach " + std::to_string(approach.width) + "x" +
+      std::to_string(approach.height) + ", " + std::to_string(approach.frames) + " frames, seed " +
+      std::to_string(approach.seed) +
+      (replay > 0 ? ", replaying " + std::to_string(source->replayCount_) + " of them" : "") +
+      (loop ? ", looping" : ""));
   return source;
 }
 

@@ -35,7 +35,7 @@ class SynthSource : public FrameSource {
   int approachIndex(int64_t sequence) const;
 
   std::unique_ptr<SynthSequence> sequence_;
-  int replayCount_ = 0;              // R of replay=R (at most the approach's frames), else 0
+  int replayCount_ = 0;             // R of replay=R (at most the approach's frames), else 0
   std::vector<SynthFrame> replay_;  // the pre-rendered frames
   double fps_ = 30;
   bool loop_ = false;
