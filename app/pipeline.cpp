@@ -206,7 +206,7 @@ RunSummary runPipeline(FrameSource& source, const PipelineOptions& options,
       r.latencyMs = std::chrono::duration<double, std::milli>(r.done - r.frame.received).count();
       r.droppedPipeline = mailbox.overwritten();
       if (!results.push(std::move(r))) break;
-      firstFrameDone.open();
+      if (index == 1) firstFrameDone.open();
     }
     firstFrameDone.open();
     results.close();

@@ -21,6 +21,12 @@ bool parseIntField(const std::string& value, long lo, long hi, long* out) {
   }
 }
 
+// The approach's frame shown as the k-th of `count` replayed frames: spread evenly over the
+// approach's `size`, so that a short cycle still goes from far to near.
+int spreadIndex(int k, int count, int size) {
+  return static_cast<int>(static_cast<int64_t>(k) * size / count);
+}
+
 }  // namespace
 
 std::unique_ptr<SynthSource> SynthSource::open(const std::string& spec,
@@ -64,28 +70,22 @@ std::unique_ptr<SynthSource> SynthSource::open(const std::string& spec,
   source->sequence_ = std::make_unique<SynthSequence>(approach);
   source->fps_ = options.fps > 0 ? options.fps : 30.0;
   source->loop_ = loop;
-  source->replayCount_ = static_cast<int>(std::min<long>(replay, approach.frames));
-  for (int k = 0; k < source->replayCount_; ++k) {
-    source->replay_.push_back(source->sequence_->frame(source->approachIndex(k)));
+  const int count = static_cast<int>(std::min<long>(replay, approach.frames));
+  for (int k = 0; k < count; ++k) {
+    source->replay_.push_back(source->sequence_->frame(spreadIndex(k, count, approach.frames)));
   }
-  source->notes_.push_back(
-      "simulated approach " + std::to_string(approach.width) + "x" +
-      std::to_string(approach.height) + ", " + std::to_string(approach.frames) + " frames, seed " +
-      std::to_string(approach.seed) +
-      (replay > 0 ? ", replaying " + std::to_string(source->replayCount_) + " of them" : "") +
-      (loop ? ", looping" : ""));
+  source->notes_.push_back("simulated approach " + std::to_string(approach.width) + "x" +
+                           std::to_string(approach.height) + ", " +
+                           std::to_string(approach.frames) + " frames, seed " +
+                           std::to_string(approach.seed) +
+                           (replay > 0 ? ", replaying " + std::to_string(count) + " of them" : "") +
+                           (loop ? ", looping" : ""));
   return source;
 }
 
-int SynthSource::approachIndex(int64_t sequence) const {
-  const int64_t size = sequence_->size();
-  if (replayCount_ == 0) return static_cast<int>(sequence % size);
-  // Spread evenly over the approach, so that a short cycle still goes from far to near.
-  return static_cast<int>((sequence % replayCount_) * size / replayCount_);
-}
-
 std::optional<Ellipse> SynthSource::truth(int64_t sequence) const {
-  return sequence_->frame(approachIndex(sequence)).truth;
+  if (!replay_.empty()) return replay_[static_cast<size_t>(sequence % replay_.size())].truth;
+  return sequence_->frame(static_cast<int>(sequence % sequence_->size())).truth;
 }
 
 ReadStatus SynthSource::read(Frame* frame) {
@@ -95,13 +95,12 @@ ReadStatus SynthSource::read(Frame* frame) {
   const auto due = started_ + std::chrono::duration_cast<std::chrono::nanoseconds>(
                                   std::chrono::duration<double>(next_ / fps_));
   std::this_thread::sleep_until(due);
-  if (replayCount_ == 0) {
-    frame->image = sequence_->frame(approachIndex(next_)).image;
+  if (replay_.empty()) {
+    frame->image = sequence_->frame(static_cast<int>(next_ % sequence_->size())).image;
   } else {
     // A copy, as a camera's driver hands over a fresh buffer: the stored frame stays untouched
     // whatever the sinks draw on theirs.
-    const size_t k = static_cast<size_t>(next_ % replayCount_);
-    frame->image = replay_[k].image.clone();
+    frame->image = replay_[static_cast<size_t>(next_ % replay_.size())].image.clone();
   }
   frame->sequence = next_;
   frame->timestamp = next_ / fps_;

@@ -31,12 +31,8 @@ class SynthSource : public FrameSource {
   std::optional<Ellipse> truth(int64_t sequence) const;
 
  private:
-  // The approach's frame index streamed as this sequence number.
-  int approachIndex(int64_t sequence) const;
-
   std::unique_ptr<SynthSequence> sequence_;
-  int replayCount_ = 0;             // R of replay=R (at most the approach's frames), else 0
-  std::vector<SynthFrame> replay_;  // the pre-rendered frames
+  std::vector<SynthFrame> replay_;  // with replay=R, the R frames streamed in turn; else empty
   double fps_ = 30;
   bool loop_ = false;
   int64_t next_ = 0;

@@ -158,11 +158,13 @@ bool RingTracker::searchProfile(const cv::Mat& frame, const Ellipse& p, Detectio
   result->ellipses.resize(1);
   DetectedEllipse& found = result->ellipses[0];
   const DetectorOptions& d = detector_.options();
-  if (!searchAlongNormals(frame, p, Polarity::DarkInside, range, options_.profile, d.fit,
-                          d.validation, &profileScratch_, &found) ||
-      !sizeAgrees(found.ellipse.a, p.a) ||
-      (found.support < options_.firmProfileSupport &&
-       std::abs(std::log(found.ellipse.a / p.a)) > std::log(options_.weakProfileSizeChange)) ||
+  const bool fitted = searchAlongNormals(frame, p, Polarity::DarkInside, range, options_.profile,
+                                         d.fit, d.validation, &profileScratch_, &found);
+  // A weakly backed answer is held to a tighter size bar than sizeAgrees'.
+  const double sizeBar = found.support < options_.firmProfileSupport
+                             ? std::min(options_.weakProfileSizeChange, options_.maxSizeChange)
+                             : options_.maxSizeChange;
+  if (!fitted || std::abs(std::log(found.ellipse.a / p.a)) > std::log(sizeBar) ||
       std::hypot(found.ellipse.x - p.x, found.ellipse.y - p.y) > range) {
     result->ellipses.clear();
     return false;
