@@ -87,10 +87,12 @@ int runBench(const BenchArgs& args, std::ostream& out, std::ostream& err) {
   BenchOptions o;
   if (!loadCommandConfig("bench", args.config, &o.detector, err)) return 2;
   o.repetitions = args.repetitions;
+  o.threads = args.threads;
   o.mode = args.all ? DetectMode::All : DetectMode::Ring;
-  // Single thread for detector and baselines alike: the figures compare algorithms, not pools.
+  // One thread for detector and baselines alike unless asked: the figures compare algorithms,
+  // not pools.
   const int threads = cv::getNumThreads();
-  cv::setNumThreads(1);
+  cv::setNumThreads(args.threads);
   std::vector<FrameTimes> times = timeFrames(frames, truths, o);
   if (args.track) addTrackingTimes(frames, o, &times);
   if (args.pose) addPoseTimes(frames, cameras, ApproachOptions().ringRadius, o, &times);

@@ -16,6 +16,7 @@ struct BenchArgs {
   bool all = false;      // time the all-ellipses mode
   bool track = false;    // also time the tracker over the frames in order
   bool pose = false;     // also time the ring pose with the synth camera (synth frames only)
+  int threads = 1;       // OpenCV threads for every way timed (the edge pass's stripes with them)
   std::string config;    // optional JSON file of detector options
   std::string markdown;  // optional report files
   std::string json;

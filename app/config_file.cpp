@@ -30,6 +30,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"edges", "blur_sigma", &o.edges.blurSigma},
       {"edges", "canny_low", &o.edges.cannyLow},
       {"edges", "canny_high", &o.edges.cannyHigh},
+      {"edges", "stripes", &o.edges.stripes},
       {"arcs", "min_length", &o.arcs.minLength},
       {"arcs", "straight_tolerance", &o.arcs.straightTolerance},
       {"arcs", "straight_relative", &o.arcs.straightRelative},

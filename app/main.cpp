@@ -211,6 +211,11 @@ int main(int argc, char** argv) {
   bench->add_option("--reps", benchArgs.repetitions, "Repetitions per frame (median kept)")
       ->check(CLI::Range(1, 1000));
   bench->add_flag("--all", benchArgs.all, "Time the all-ellipses mode");
+  bench
+      ->add_option("--threads", benchArgs.threads,
+                   "OpenCV threads for the detector and the baselines alike (the edge pass runs "
+                   "in as many stripes); 1 compares the algorithms")
+      ->check(CLI::Range(1, 64));
   bench->add_flag("--track", benchArgs.track, "Also time the tracker, frames in order as a video");
   bench->add_flag("--pose", benchArgs.pose,
                   "Also time the ring's pose with the synth camera (--synth frames only)");

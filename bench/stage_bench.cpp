@@ -205,7 +205,9 @@ std::vector<SizeSummary> summarizeBySize(const std::vector<FrameTimes>& times) {
 std::string benchMarkdown(const std::vector<SizeSummary>& summary, const BenchOptions& o) {
   std::ostringstream md;
   char buf[160];
-  md << "Single thread, " << o.repetitions << " repetitions per frame (median kept), "
+  md << (o.threads == 1 ? std::string("Single thread")
+                        : std::to_string(o.threads) + " OpenCV threads")
+     << ", " << o.repetitions << " repetitions per frame (median kept), "
      << (o.mode == DetectMode::Ring ? "ring" : "all-ellipses") << " mode.\n";
   for (const SizeSummary& s : summary) {
     if (s.size.area() > 0) {
@@ -286,7 +288,7 @@ nlohmann::ordered_json benchJson(const std::vector<SizeSummary>& summary, const 
   nlohmann::ordered_json j;
   j["repetitions"] = o.repetitions;
   j["mode"] = o.mode == DetectMode::Ring ? "ring" : "all";
-  j["threads"] = 1;
+  j["threads"] = o.threads;
   j["sizes"] = nlohmann::ordered_json::array();
   for (const SizeSummary& s : summary) {
     nlohmann::ordered_json e;

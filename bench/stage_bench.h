@@ -22,6 +22,7 @@ struct BenchOptions {
   int repetitions = 5;  // per frame; the median of them is kept
   DetectMode mode = DetectMode::Ring;
   DetectorOptions detector;
+  int threads = 1;  // OpenCV threads the caller set for the timings (reported, not set here)
 };
 
 // What is known of a frame's ring: synth frames know it (or its absence), images do not.

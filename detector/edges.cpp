@@ -16,6 +16,7 @@ std::string EdgeOptions::Check() const {
   if (blurSigma < 0) return "edges.blur_sigma must be >= 0";
   if (!(cannyLow > 0)) return "edges.canny_low must be > 0";
   if (!(cannyHigh >= cannyLow)) return "edges.canny_high must be >= edges.canny_low";
+  if (stripes < 0 || stripes > 256) return "edges.stripes must be in [0, 256]";
   return "";
 }
 
@@ -56,45 +57,83 @@ const cv::Mat& toGray8(const cv::Mat& image, cv::Mat* gray, cv::Mat* scratch) {
 #define DOCKRING_VECTOR_CLONES
 #endif
 
-// A separable Gaussian of odd size k <= 31 in 8-bit fixed point (weights sum to 256), the
-// borders replicated; a pass along rows into 16 bits, then along columns with rounding.
-DOCKRING_VECTOR_CLONES void gaussianBlur(const cv::Mat& src, int k, double sigma, cv::Mat* rowPass,
-                                         cv::Mat* columnSum, cv::Mat* dst) {
+// Frames are split into stripes of at least this many rows, so that a stripe's work outweighs
+// handing it to a pool thread.
+constexpr int kMinStripeRows = 64;
+
+// Calls body(firstRow, endRow, stripe) for each of `stripes` bands of `rows`, on OpenCV's pool
+// when there is more than one (the call returns when all are done).
+template <class Body>
+void forStripes(int rows, int stripes, const Body& body) {
+  if (stripes <= 1) {
+    body(0, rows, 0);
+    return;
+  }
+  cv::parallel_for_(
+      cv::Range(0, stripes),
+      [&](const cv::Range& range) {
+        for (int s = range.start; s < range.end; ++s) {
+          body(rows * s / stripes, rows * (s + 1) / stripes, s);
+        }
+      },
+      stripes);
+}
+
+// The separable Gaussian of odd size k <= 31 in 8-bit fixed point (weights sum to 256).
+struct BlurKernel {
+  int size = 0;
+  int weights[32] = {};
+};
+
+BlurKernel gaussianKernel(int k, double sigma) {
   if (sigma <= 0) sigma = 0.3 * ((k - 1) * 0.5 - 1) + 0.8;  // OpenCV's default for the size
   const int r = k / 2;
-  int weights[32];
+  BlurKernel kernel;
+  kernel.size = k;
   double total = 0;
   double raw[32];
   for (int i = 0; i < k; ++i)
     total += raw[i] = std::exp(-0.5 * (i - r) * (i - r) / (sigma * sigma));
   int sum = 0;
   for (int i = 0; i < k; ++i)
-    sum += weights[i] = static_cast<int>(std::lround(256 * raw[i] / total));
-  weights[r] += 256 - sum;  // exact unit gain
-  const int w = src.cols, h = src.rows;
+    sum += kernel.weights[i] = static_cast<int>(std::lround(256 * raw[i] / total));
+  kernel.weights[r] += 256 - sum;  // exact unit gain
+  return kernel;
+}
+
+// The blur's pass along rows [y0, y1) into 16 bits, the borders replicated.
+DOCKRING_VECTOR_CLONES void blurRows(const cv::Mat& src, const BlurKernel& kernel, int y0, int y1,
+                                     cv::Mat* rowPass) {
+  const int k = kernel.size, r = k / 2, w = src.cols;
   // Tap by tap over whole rows, so each inner loop is a plain vectorisable multiply-add.
-  for (int y = 0; y < h; ++y) {
+  for (int y = y0; y < y1; ++y) {
     const uchar* in = src.ptr<uchar>(y);
     uint16_t* out = rowPass->ptr<uint16_t>(y);
     for (int x = 0; x < w; ++x) out[x] = 0;
     for (int i = 0; i < k; ++i) {
-      const uint16_t wi = static_cast<uint16_t>(weights[i]);
+      const uint16_t wi = static_cast<uint16_t>(kernel.weights[i]);
       const uchar* tap = in + i - r;
       for (int x = r; x < w - r; ++x) out[x] = static_cast<uint16_t>(out[x] + wi * tap[x]);
     }
     for (int x = 0; x < w; x = (x == r - 1 && w - r > r) ? w - r : x + 1) {
       if (x >= r && x < w - r) continue;  // the border columns only, replicated
       int acc = 0;
-      for (int i = 0; i < k; ++i) acc += weights[i] * in[std::clamp(x - r + i, 0, w - 1)];
+      for (int i = 0; i < k; ++i) acc += kernel.weights[i] * in[std::clamp(x - r + i, 0, w - 1)];
       out[x] = static_cast<uint16_t>(acc);
     }
   }
-  uint32_t* acc = columnSum->ptr<uint32_t>(0);
-  for (int y = 0; y < h; ++y) {
+}
+
+// The blur's pass along columns for rows [y0, y1) (reading the row pass r rows beyond them),
+// rounded to 8 bits; `acc` is one row of scratch.
+DOCKRING_VECTOR_CLONES void blurColumns(const cv::Mat& rowPass, const BlurKernel& kernel, int y0,
+                                        int y1, uint32_t* acc, cv::Mat* dst) {
+  const int k = kernel.size, r = k / 2, w = rowPass.cols, h = rowPass.rows;
+  for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < w; ++x) acc[x] = 1u << 15;
     for (int i = 0; i < k; ++i) {
-      const uint32_t wi = static_cast<uint32_t>(weights[i]);
-      const uint16_t* tap = rowPass->ptr<uint16_t>(std::clamp(y - r + i, 0, h - 1));
+      const uint32_t wi = static_cast<uint32_t>(kernel.weights[i]);
+      const uint16_t* tap = rowPass.ptr<uint16_t>(std::clamp(y - r + i, 0, h - 1));
       for (int x = 0; x < w; ++x) acc[x] += wi * tap[x];
     }
     uchar* out = dst->ptr<uchar>(y);
@@ -102,25 +141,38 @@ DOCKRING_VECTOR_CLONES void gaussianBlur(const cv::Mat& src, int k, double sigma
   }
 }
 
-// Canny's last two steps on given derivatives: a pixel whose squared L2 magnitude exceeds
-// low^2 and is a maximum across the edge (one of four directions) is a candidate; candidates
-// 8-connected to one above high^2 become edges (255).
-DOCKRING_VECTOR_CLONES void cannyFromDerivatives(const cv::Mat& dx, const cv::Mat& dy, double low,
-                                                 double high, EdgeMap* out) {
-  const int w = dx.cols, h = dx.rows;
-  // Elements from one magnitude row to the next: the view's storage may be wider than w + 2.
-  const int stride = static_cast<int>(out->magnitude.step1());
-  // The magnitude with a border of zeros, so the suppression needs no bounds checks.
-  // The border rows by memset: setTo would allocate for its scalar.
-  std::memset(out->magnitude.ptr<int>(0), 0, sizeof(int) * (w + 2));
-  std::memset(out->magnitude.ptr<int>(h + 1), 0, sizeof(int) * (w + 2));
-  // Squared magnitudes are integers: v > t^2 exactly when v > floor(t^2).
-  const int lowSq = static_cast<int>(std::min(std::floor(low * low), 2147483647.0));
-  const int highSq = static_cast<int>(std::min(std::floor(high * high), 2147483647.0));
-  // Marks: 0 no edge, 1 candidate, 2 edge. Written into out->edges, made 0/255 at the end.
-  // First every pixel above the low threshold is a candidate (a vectorised pass with the
-  // magnitude), so the suppression below visits only those, eight marks read at a time.
-  for (int y = 0; y < h; ++y) {
+// Both 3x3 Sobel derivatives for rows [y0, y1), the borders replicated: the values of
+// cv::Sobel (and cv::spatialGradient), from rows of the frame alone, so a stripe of a view
+// into larger storage reads no pixel beyond the frame.
+DOCKRING_VECTOR_CLONES void sobelRows(const cv::Mat& gray, int y0, int y1, cv::Mat* dx,
+                                      cv::Mat* dy) {
+  const int w = gray.cols, h = gray.rows;
+  for (int y = y0; y < y1; ++y) {
+    const uchar* up = gray.ptr<uchar>(std::max(y - 1, 0));
+    const uchar* mid = gray.ptr<uchar>(y);
+    const uchar* down = gray.ptr<uchar>(std::min(y + 1, h - 1));
+    short* gx = dx->ptr<short>(y);
+    short* gy = dy->ptr<short>(y);
+    for (int x = 1; x < w - 1; ++x) {
+      gx[x] = static_cast<short>((up[x + 1] - up[x - 1]) + 2 * (mid[x + 1] - mid[x - 1]) +
+                                 (down[x + 1] - down[x - 1]));
+      gy[x] = static_cast<short>((down[x - 1] + 2 * down[x] + down[x + 1]) -
+                                 (up[x - 1] + 2 * up[x] + up[x + 1]));
+    }
+    for (const int x : {0, w - 1}) {  // replicated columns (one and the same when w is 1)
+      const int l = std::max(x - 1, 0), r = std::min(x + 1, w - 1);
+      gx[x] = static_cast<short>((up[r] - up[l]) + 2 * (mid[r] - mid[l]) + (down[r] - down[l]));
+      gy[x] = static_cast<short>((down[l] + 2 * down[x] + down[r]) - (up[l] + 2 * up[x] + up[r]));
+    }
+  }
+}
+
+// Canny's candidates for rows [y0, y1): the squared L2 magnitude (into the zero-bordered
+// `magnitude`) and a mark of 1 where it exceeds lowSq, 0 elsewhere.
+DOCKRING_VECTOR_CLONES void markCandidates(const cv::Mat& dx, const cv::Mat& dy, int lowSq, int y0,
+                                           int y1, EdgeMap* out) {
+  const int w = dx.cols;
+  for (int y = y0; y < y1; ++y) {
     const short* gx = dx.ptr<short>(y);
     const short* gy = dy.ptr<short>(y);
     int* m = out->magnitude.ptr<int>(y + 1);
@@ -129,11 +181,19 @@ DOCKRING_VECTOR_CLONES void cannyFromDerivatives(const cv::Mat& dx, const cv::Ma
     for (int x = 0; x < w; ++x) m[x + 1] = gx[x] * gx[x] + gy[x] * gy[x];
     for (int x = 0; x < w; ++x) mark[x] = m[x + 1] > lowSq;
   }
-  std::vector<int>& stack = out->stack;
-  stack.clear();
+}
+
+// Canny's non-maximum suppression for rows [y0, y1) (reading the magnitude a row beyond them):
+// a candidate that is not a maximum across the edge (one of four directions) is cleared, one
+// above highSq becomes an edge (2) and a seed of the hysteresis, its index pushed on `seeds`.
+void suppressNonMaxima(const cv::Mat& dx, const cv::Mat& dy, int highSq, int y0, int y1,
+                       EdgeMap* out, std::vector<int>* seeds) {
+  const int w = dx.cols;
+  // Elements from one magnitude row to the next: the view's storage may be wider than w + 2.
+  const int stride = static_cast<int>(out->magnitude.step1());
   // tan(22.5 deg) in 15-bit fixed point: |dy| < t|dx| is "horizontal gradient".
   constexpr int kTan22 = 13573;  // round(0.41421356 * 32768)
-  for (int y = 0; y < h; ++y) {
+  for (int y = y0; y < y1; ++y) {
     const short* gx = dx.ptr<short>(y);
     const short* gy = dy.ptr<short>(y);
     const int* m = out->magnitude.ptr<int>(y + 1) + 1;
@@ -156,7 +216,7 @@ DOCKRING_VECTOR_CLONES void cannyFromDerivatives(const cv::Mat& dx, const cv::Ma
         mark[x] = 0;
       } else if (v > highSq) {
         mark[x] = 2;
-        stack.push_back(y * w + x);
+        seeds->push_back(y * w + x);
       }
     };
     int x = 0;
@@ -174,24 +234,68 @@ DOCKRING_VECTOR_CLONES void cannyFromDerivatives(const cv::Mat& dx, const cv::Ma
       if (mark[x]) suppress(x);
     }
   }
-  cv::Mat& marks = out->edges;
-  while (!stack.empty()) {
-    const int i = stack.back();
-    stack.pop_back();
+}
+
+// Canny's hysteresis: every candidate (1) 8-connected to an edge (2) becomes one, from the
+// seeds on `stack` (emptied). Which candidates end up edges does not depend on the seeds' order.
+void followEdges(std::vector<int>* stack, cv::Mat* marks) {
+  const int w = marks->cols, h = marks->rows;
+  while (!stack->empty()) {
+    const int i = stack->back();
+    stack->pop_back();
     const int x = i % w, y = i / w;
     for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
-      uchar* row = marks.ptr<uchar>(ny);
+      uchar* row = marks->ptr<uchar>(ny);
       for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
         if (row[nx] != 1) continue;
         row[nx] = 2;
-        stack.push_back(ny * w + nx);
+        stack->push_back(ny * w + nx);
       }
     }
   }
-  for (int y = 0; y < h; ++y) {
-    uchar* row = marks.ptr<uchar>(y);
-    for (int x = 0; x < w; ++x) row[x] = row[x] == 2 ? 255 : 0;
+}
+
+// Marks of rows [y0, y1) made 255 for an edge (2), 0 for the rest (0 and 1).
+DOCKRING_VECTOR_CLONES void finishMarks(int y0, int y1, cv::Mat* marks) {
+  for (int y = y0; y < y1; ++y) {
+    uchar* row = marks->ptr<uchar>(y);
+    for (int x = 0; x < marks->cols; ++x) row[x] = static_cast<uchar>(-(row[x] >> 1));
   }
+}
+
+// Canny's last two steps on the derivatives in `out` (dx, dy): a pixel whose squared L2
+// magnitude exceeds low^2 and is a maximum across the edge is a candidate; candidates
+// 8-connected to one above high^2 become edges (255). The per-row passes run in
+// out->stripes bands; the hysteresis, which crosses them, on the calling thread.
+void cannyFromDerivatives(double low, double high, EdgeMap* out) {
+  const int w = out->dx.cols, h = out->dx.rows;
+  // The magnitude's border of zeros, so the suppression needs no bounds checks; by memset, as
+  // setTo would allocate for its scalar.
+  std::memset(out->magnitude.ptr<int>(0), 0, sizeof(int) * (w + 2));
+  std::memset(out->magnitude.ptr<int>(h + 1), 0, sizeof(int) * (w + 2));
+  // Squared magnitudes are integers: v > t^2 exactly when v > floor(t^2).
+  const int lowSq = static_cast<int>(std::min(std::floor(low * low), 2147483647.0));
+  const int highSq = static_cast<int>(std::min(std::floor(high * high), 2147483647.0));
+  // Marks: 0 no edge, 1 candidate, 2 edge. Written into out->edges, made 0/255 at the end.
+  // First every pixel above the low threshold is a candidate (a vectorised pass with the
+  // magnitude), so the suppression visits only those, eight marks read at a time.
+  const int stripes = out->stripes;
+  forStripes(h, stripes,
+             [&](int y0, int y1, int) { markCandidates(out->dx, out->dy, lowSq, y0, y1, out); });
+  if (static_cast<int>(out->stripeSeeds.size()) < stripes) out->stripeSeeds.resize(stripes);
+  forStripes(h, stripes, [&](int y0, int y1, int s) {
+    std::vector<int>* seeds = stripes > 1 ? &out->stripeSeeds[s] : &out->stack;
+    seeds->clear();
+    suppressNonMaxima(out->dx, out->dy, highSq, y0, y1, out, seeds);
+  });
+  if (stripes > 1) {
+    out->stack.clear();
+    for (int s = 0; s < stripes; ++s) {
+      out->stack.insert(out->stack.end(), out->stripeSeeds[s].begin(), out->stripeSeeds[s].end());
+    }
+  }
+  followEdges(&out->stack, &out->edges);
+  forStripes(h, stripes, [&](int y0, int y1, int) { finishMarks(y0, y1, &out->edges); });
 }
 
 }  // namespace
@@ -204,30 +308,42 @@ void viewInto(cv::Mat* storage, cv::Size size, int type, cv::Mat* view) {
   *view = (*storage)(cv::Rect(0, 0, size.width, size.height));
 }
 
+int edgeStripes(const EdgeOptions& options, int rows) {
+  const int wanted = options.stripes == 0 ? cv::getNumThreads() : options.stripes;
+  return std::max(1, std::min(wanted, rows / kMinStripeRows));
+}
+
 void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out) {
   const cv::Size size = image.size();
+  const int stripes = edgeStripes(options, size.height);
+  out->stripes = stripes;
   viewInto(&out->storage[0], size, CV_8UC1, &out->gray);
   viewInto(&out->storage[1], size, CV_16SC1, &out->dx);
   viewInto(&out->storage[2], size, CV_16SC1, &out->dy);
   viewInto(&out->storage[3], size, CV_8UC1, &out->edges);
   viewInto(&out->storage[4], size, CV_16UC1, &out->rowBlur);
   viewInto(&out->storage[5], {size.width + 2, size.height + 2}, CV_32SC1, &out->magnitude);
-  viewInto(&out->storage[6], {size.width, 1}, CV_32SC1, &out->columnSum);
+  viewInto(&out->storage[6], {size.width, stripes}, CV_32SC1, &out->columnSum);
   const cv::Mat& gray = toGray8(image, &out->gray, &out->converted);
   if (options.blurKernel > 0) {
     // Blurred straight into out->gray: an 8-bit gray input is read in place, not copied.
-    gaussianBlur(gray, options.blurKernel, options.blurSigma, &out->rowBlur, &out->columnSum,
-                 &out->gray);
+    // Each pass reads rows beyond its stripe, so all stripes finish one before the next.
+    const BlurKernel kernel = gaussianKernel(options.blurKernel, options.blurSigma);
+    forStripes(size.height, stripes,
+               [&](int y0, int y1, int) { blurRows(gray, kernel, y0, y1, &out->rowBlur); });
+    forStripes(size.height, stripes, [&](int y0, int y1, int s) {
+      blurColumns(out->rowBlur, kernel, y0, y1, out->columnSum.ptr<uint32_t>(s), &out->gray);
+    });
   } else if (&gray != &out->gray) {
     gray.copyTo(out->gray);
   }
-  // Both 3x3 Sobel derivatives in one pass (the same values as two cv::Sobel calls).
-  cv::spatialGradient(out->gray, out->dx, out->dy, 3, cv::BORDER_REPLICATE);
-  cannyFromDerivatives(out->dx, out->dy, options.cannyLow, options.cannyHigh, out);
+  forStripes(size.height, stripes,
+             [&](int y0, int y1, int) { sobelRows(out->gray, y0, y1, &out->dx, &out->dy); });
+  cannyFromDerivatives(options.cannyLow, options.cannyHigh, out);
 }
 
 void rethresholdEdges(double cannyLow, double cannyHigh, EdgeMap* edges) {
-  cannyFromDerivatives(edges->dx, edges->dy, cannyLow, cannyHigh, edges);
+  cannyFromDerivatives(cannyLow, cannyHigh, edges);
 }
 
 double medianGradientMagnitude(const EdgeMap& edges, std::vector<int>* scratch) {

@@ -19,6 +19,11 @@ struct EdgeOptions {
   // (a step of 1 grey level gives magnitude 4).
   double cannyLow = 60.0;
   double cannyHigh = 150.0;
+  // The per-row passes (blur, Sobel, suppression) split into this many stripes of rows run on
+  // OpenCV's thread pool (cv::parallel_for_); 0: one per cv::getNumThreads(), so a caller that
+  // sets OpenCV to one thread (`dockring bench`) runs them on its own thread. Stripes have at
+  // least 64 rows; the result is the same for any count.
+  int stripes = 0;
 
   // Returns an empty string when the options are valid, else what is wrong.
   std::string Check() const;
@@ -33,8 +38,10 @@ struct EdgeMap {
   cv::Mat converted;  // scratch: the input at 8 bits when it came deeper
   cv::Mat rowBlur;    // scratch: CV_16UC1 horizontal pass of the blur
   cv::Mat magnitude;  // scratch: CV_32SC1 squared gradient magnitude, one pixel of zeros around
-  cv::Mat columnSum;  // scratch: CV_32SC1, one row of the blur's vertical pass
-  std::vector<int> stack;  // scratch: hysteresis
+  cv::Mat columnSum;  // scratch: CV_32SC1, a row per stripe for the blur's vertical pass
+  std::vector<int> stack;                     // scratch: hysteresis
+  std::vector<std::vector<int>> stripeSeeds;  // scratch: each stripe's hysteresis seeds
+  int stripes = 1;  // the stripes the last detectEdges split the frame into, reused by rethreshold
   // The allocations behind gray, dx, dy, edges, rowBlur, magnitude and columnSum, which are
   // views into them: they only grow, so search windows of varying size reuse them.
   cv::Mat storage[7];
@@ -43,6 +50,9 @@ struct EdgeMap {
 // Makes `*view` a `size` x `type` view into `*storage`, growing the storage only when it is
 // too small or of another type.
 void viewInto(cv::Mat* storage, cv::Size size, int type, cv::Mat* view);
+
+// The stripes detectEdges splits a frame of `rows` rows into under `options`.
+int edgeStripes(const EdgeOptions& options, int rows);
 
 // Converts `image` (gray, BGR or BGRA of any depth: 16-bit by its high byte, signed and float
 // stretched from their minimum to maximum) to 8-bit gray, smooths it, computes Sobel derivatives

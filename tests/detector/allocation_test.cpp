@@ -89,6 +89,14 @@ long allocationsOf(F f) {
   return g_allocations;
 }
 
+// The edge pass on the calling thread: each cv::parallel_for_ call of the striped pass allocates
+// OpenCV's own job record, which is the pool's cost and not a buffer of ours.
+DetectorOptions serialEdges() {
+  DetectorOptions o;
+  o.edges.stripes = 1;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("the counter sees allocations", "[allocation]") {
@@ -100,7 +108,7 @@ TEST_CASE("the counter sees allocations", "[allocation]") {
 TEST_CASE("after warm-up, detect() allocates nothing per frame, in both modes", "[allocation]") {
   const std::vector<cv::Mat> frames = approachFrames();
   for (const DetectMode mode : {DetectMode::Ring, DetectMode::All}) {
-    EllipseDetector detector;
+    EllipseDetector detector(serialEdges());
     Detection d;
     int found = 0;
     for (int pass = 0; pass < 2; ++pass) {
@@ -120,7 +128,7 @@ TEST_CASE("after warm-up, detect() allocates nothing per frame, in both modes", 
 
 TEST_CASE("after warm-up, the tracker allocates nothing per frame", "[allocation]") {
   const std::vector<cv::Mat> frames = approachFrames();
-  RingTracker tracker;
+  RingTracker tracker(serialEdges());
   Detection d;
   for (int pass = 0; pass < 2; ++pass) {
     for (const cv::Mat& f : frames) tracker.track(f, &d);

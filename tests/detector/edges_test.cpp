@@ -101,3 +101,66 @@ TEST_CASE("a frame of a size seen before reuses every edge buffer") {
   for (int i = 0; i < 6; ++i) CHECK(buffers[i] == again[i]);
   CHECK(map.stack.capacity() == stackCapacity);
 }
+
+namespace {
+
+// A noisy ring scene, `size` large, for the comparisons below.
+cv::Mat noisyRing(cv::Size size, int seed) {
+  cv::Mat img = dockring::test::ellipseImage(
+      size, {size.width * 0.45, size.height * 0.5, size.width * 0.3, size.height * 0.2, 0.4}, 50,
+      190);
+  cv::Mat noise(img.size(), CV_8SC1);
+  cv::RNG(seed).fill(noise, cv::RNG::NORMAL, 0, 8);
+  cv::add(img, noise, img, cv::noArray(), CV_8U);
+  return img;
+}
+
+bool same(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("the derivatives are cv::Sobel's of the blurred frame") {
+  for (const cv::Size size : {cv::Size(1, 1), cv::Size(2, 5), cv::Size(333, 201)}) {
+    cv::Mat img(size, CV_8UC1);
+    cv::RNG(3).fill(img, cv::RNG::UNIFORM, 0, 256);
+    dockring::EdgeMap map;
+    dockring::detectEdges(img, {}, &map);
+    cv::Mat dx, dy;
+    cv::Sobel(map.gray, dx, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
+    cv::Sobel(map.gray, dy, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
+    INFO(size.width << "x" << size.height);
+    CHECK(same(map.dx, dx));
+    CHECK(same(map.dy, dy));
+  }
+}
+
+TEST_CASE("the edge pass in stripes gives the serial result exactly") {
+  dockring::EdgeOptions serial, striped;
+  serial.stripes = 1;
+  striped.stripes = 5;
+  // The second frame is smaller than the first, so its buffers are views into larger storage:
+  // a stripe must not read the rows and columns beyond the frame.
+  for (const cv::Size size : {cv::Size(700, 520), cv::Size(640, 331)}) {
+    dockring::EdgeMap reference, map;
+    if (size.width < 700) dockring::detectEdges(noisyRing({700, 520}, 1), striped, &map);
+    const cv::Mat img = noisyRing(size, 2);
+    dockring::detectEdges(img, serial, &reference);
+    dockring::detectEdges(img, striped, &map);
+    INFO(size.width << "x" << size.height);
+    CHECK(map.stripes == 5);
+    CHECK(same(map.gray, reference.gray));
+    CHECK(same(map.dx, reference.dx));
+    CHECK(same(map.dy, reference.dy));
+    CHECK(cv::countNonZero(reference.edges) > 500);
+    CHECK(same(map.edges, reference.edges));
+    // The second look's thresholds, on the derivatives already there.
+    dockring::rethresholdEdges(20, 50, &reference);
+    dockring::rethresholdEdges(20, 50, &map);
+    CHECK(same(map.edges, reference.edges));
+  }
+  // Stripes have 64 rows at least.
+  CHECK(dockring::edgeStripes(striped, 200) == 3);
+  CHECK(dockring::edgeStripes(striped, 63) == 1);
+}
