@@ -63,8 +63,13 @@ constexpr int kMinStripeRows = 64;
 
 // Calls body(firstRow, endRow, stripe) for each of `stripes` bands of `rows`, on OpenCV's pool
 // when there is more than one (the call returns when all are done).
+// Under ThreadSanitizer the stripes run in turn on the calling thread: OpenCV's pool (TBB) is
+// not instrumented, so every handover to it would be reported as a race.
 template <class Body>
 void forStripes(int rows, int stripes, const Body& body) {
+#if defined(__SANITIZE_THREAD__)
+  for (int s = 0; s < stripes; ++s) body(rows * s / stripes, rows * (s + 1) / stripes, s);
+#else
   if (stripes <= 1) {
     body(0, rows, 0);
     return;
@@ -77,6 +82,7 @@ void forStripes(int rows, int stripes, const Body& body) {
         }
       },
       stripes);
+#endif
 }
 
 // The separable Gaussian of odd size k <= 31 in 8-bit fixed point (weights sum to 256).
