@@ -1,4 +1,5 @@
-# The pure detector: OpenCV core/imgproc and Eigen only; no I/O, no threads.
+# The pure detector: OpenCV core/imgproc and Eigen only; no I/O, no threads of its own (the
+# edge pass may run in stripes on OpenCV's pool).
 add_library(dockring_detector
   arcs.cpp
   concentric.cpp
