@@ -30,6 +30,12 @@ TEST_CASE("bench times every stage and the baselines per size, and reports the r
   const auto j = dockring::benchJson(summary, o);
   CHECK(j["sizes"].size() == 2);
   CHECK(j["sizes"][0]["detector_over_canny"].get<double>() > 0);
+  CHECK(j["threads"] == 1);
+  CHECK(md.find("Single thread,") == 0);
+  // The thread count the caller timed with is the one reported.
+  o.threads = 2;
+  CHECK(dockring::benchJson(summary, o)["threads"] == 2);
+  CHECK(dockring::benchMarkdown(summary, o).find("2 OpenCV threads,") == 0);
 }
 
 TEST_CASE("with many image sizes bench summarizes all frames together") {
