@@ -67,21 +67,19 @@ constexpr int kMinStripeRows = 64;
 // not instrumented, so every handover to it would be reported as a race.
 template <class Body>
 void forStripes(int rows, int stripes, const Body& body) {
+  const auto run = [&](const cv::Range& range) {
+    for (int s = range.start; s < range.end; ++s) {
+      body(rows * s / stripes, rows * (s + 1) / stripes, s);
+    }
+  };
 #if defined(__SANITIZE_THREAD__)
-  for (int s = 0; s < stripes; ++s) body(rows * s / stripes, rows * (s + 1) / stripes, s);
+  run(cv::Range(0, stripes));
 #else
-  if (stripes <= 1) {
-    body(0, rows, 0);
-    return;
+  if (stripes > 1) {
+    cv::parallel_for_(cv::Range(0, stripes), run, stripes);
+  } else {
+    run(cv::Range(0, 1));
   }
-  cv::parallel_for_(
-      cv::Range(0, stripes),
-      [&](const cv::Range& range) {
-        for (int s = range.start; s < range.end; ++s) {
-          body(rows * s / stripes, rows * (s + 1) / stripes, s);
-        }
-      },
-      stripes);
 #endif
 }
 
@@ -290,15 +288,12 @@ void cannyFromDerivatives(double low, double high, EdgeMap* out) {
              [&](int y0, int y1, int) { markCandidates(out->dx, out->dy, lowSq, y0, y1, out); });
   if (static_cast<int>(out->stripeSeeds.size()) < stripes) out->stripeSeeds.resize(stripes);
   forStripes(h, stripes, [&](int y0, int y1, int s) {
-    std::vector<int>* seeds = stripes > 1 ? &out->stripeSeeds[s] : &out->stack;
-    seeds->clear();
-    suppressNonMaxima(out->dx, out->dy, highSq, y0, y1, out, seeds);
+    out->stripeSeeds[s].clear();
+    suppressNonMaxima(out->dx, out->dy, highSq, y0, y1, out, &out->stripeSeeds[s]);
   });
-  if (stripes > 1) {
-    out->stack.clear();
-    for (int s = 0; s < stripes; ++s) {
-      out->stack.insert(out->stack.end(), out->stripeSeeds[s].begin(), out->stripeSeeds[s].end());
-    }
+  out->stack.clear();
+  for (int s = 0; s < stripes; ++s) {
+    out->stack.insert(out->stack.end(), out->stripeSeeds[s].begin(), out->stripeSeeds[s].end());
   }
   followEdges(&out->stack, &out->edges);
   forStripes(h, stripes, [&](int y0, int y1, int) { finishMarks(y0, y1, &out->edges); });
