@@ -61,6 +61,10 @@ const cv::Mat& toGray8(const cv::Mat& image, cv::Mat* gray, cv::Mat* scratch) {
 // handing it to a pool thread.
 constexpr int kMinStripeRows = 64;
 
+// A row with more than one candidate in this many pixels takes the branch-free suppression
+// (suppressNonMaxima).
+constexpr int kDenseShare = 16;
+
 // Calls body(firstRow, endRow, stripe) for each of `stripes` bands of `rows`, on OpenCV's pool
 // when there is more than one (the call returns when all are done).
 // Under ThreadSanitizer the stripes run in turn on the calling thread: OpenCV's pool (TBB) is
@@ -171,99 +175,164 @@ DOCKRING_VECTOR_CLONES void sobelRows(const cv::Mat& gray, int y0, int y1, cv::M
   }
 }
 
-// Canny's candidates for rows [y0, y1): the squared L2 magnitude (into the zero-bordered
-// `magnitude`) and a mark of 1 where it exceeds lowSq, 0 elsewhere.
-DOCKRING_VECTOR_CLONES void markCandidates(const cv::Mat& dx, const cv::Mat& dy, int lowSq, int y0,
-                                           int y1, EdgeMap* out) {
+// The squared L2 magnitude of rows [y0, y1) into the zero-bordered `magnitude`.
+DOCKRING_VECTOR_CLONES void squaredMagnitude(const cv::Mat& dx, const cv::Mat& dy, int y0, int y1,
+                                             EdgeMap* out) {
   const int w = dx.cols;
   for (int y = y0; y < y1; ++y) {
     const short* gx = dx.ptr<short>(y);
     const short* gy = dy.ptr<short>(y);
     int* m = out->magnitude.ptr<int>(y + 1);
-    uchar* mark = out->edges.ptr<uchar>(y);
     m[0] = m[w + 1] = 0;
     for (int x = 0; x < w; ++x) m[x + 1] = gx[x] * gx[x] + gy[x] * gy[x];
-    for (int x = 0; x < w; ++x) mark[x] = m[x + 1] > lowSq;
   }
 }
 
-// Canny's non-maximum suppression for rows [y0, y1) (reading the magnitude a row beyond them):
-// a candidate that is not a maximum across the edge (one of four directions) is cleared, one
-// above highSq becomes an edge (2) and a seed of the hysteresis, its index pushed on `seeds`.
-void suppressNonMaxima(const cv::Mat& dx, const cv::Mat& dy, int highSq, int y0, int y1,
-                       EdgeMap* out, std::vector<int>* seeds) {
+// Canny's candidates and non-maximum suppression of one row, every pixel at once (no branch,
+// so the loop vectorises): 0 where the magnitude is at most lowSq or not a maximum across the
+// edge (one of four directions), 2 where a maximum above highSq (an edge), else 1. `m` is the
+// row's magnitude with one element of border before it, `stride` elements from one row to the
+// next.
+DOCKRING_VECTOR_CLONES void suppressRow(const short* __restrict gx, const short* __restrict gy,
+                                        const int* __restrict m, int stride, int w, int lowSq,
+                                        int highSq, uchar* __restrict mark) {
+  // tan(22.5 deg) in 15-bit fixed point: |dy| < t|dx| is "horizontal gradient".
+  constexpr int kTan22 = 13573;  // round(0.41421356 * 32768)
+  const int* up = m - stride;
+  const int* down = m + stride;
+  for (int x = 0; x < w; ++x) {
+    // Every neighbour is loaded and the right pair picked by value: selects, not branches.
+    const int v = m[x], left = m[x - 1], right = m[x + 1];
+    const int upLeft = up[x - 1], upMid = up[x], upRight = up[x + 1];
+    const int downLeft = down[x - 1], downMid = down[x], downRight = down[x + 1];
+    const int dx = gx[x], dy = gy[x];
+    const int ax = dx < 0 ? -dx : dx, ay = dy < 0 ? -dy : dy;
+    const bool horizontal = (ay << 15) < kTan22 * ax;
+    const bool vertical = (ax << 15) < kTan22 * ay;
+    const bool rising = (dx > 0) == (dy > 0);
+    const int before = horizontal ? left : vertical ? upMid : rising ? upLeft : upRight;
+    const int after = horizontal ? right : vertical ? downMid : rising ? downRight : downLeft;
+    // Strict on one side only: a plateau two pixels wide keeps one of them.
+    const int kept = (v > lowSq) & (v > before) & (v >= after);
+    mark[x] = static_cast<uchar>(kept + (kept & (v > highSq)));
+  }
+}
+
+// Marks 1 where the row's magnitude `m` exceeds lowSq, 0 elsewhere; returns how many.
+DOCKRING_VECTOR_CLONES int markCandidateRow(const int* __restrict m, int w, int lowSq,
+                                            uchar* __restrict mark) {
+  int count = 0;
+  for (int x = 0; x < w; ++x) count += mark[x] = m[x] > lowSq;
+  return count;
+}
+
+// suppressRow's marks for a row whose candidates (marked 1) are few: only they are visited,
+// eight marks read at a time.
+void suppressSparseRow(const short* gx, const short* gy, const int* m, int stride, int w,
+                       int highSq, uchar* mark) {
+  constexpr int kTan22 = 13573;  // as in suppressRow
+  const auto suppress = [&](int x) {
+    const int v = m[x];
+    const int ax = std::abs(gx[x]), ay = std::abs(gy[x]);
+    int before, after;  // the two neighbours across the edge
+    if ((ay << 15) < kTan22 * ax) {
+      before = m[x - 1], after = m[x + 1];
+    } else if ((ax << 15) < kTan22 * ay) {
+      before = m[x - stride], after = m[x + stride];
+    } else if ((gx[x] > 0) == (gy[x] > 0)) {
+      before = m[x - stride - 1], after = m[x + stride + 1];
+    } else {
+      before = m[x - stride + 1], after = m[x + stride - 1];
+    }
+    if (!(v > before && v >= after)) {
+      mark[x] = 0;
+    } else if (v > highSq) {
+      mark[x] = 2;
+    }
+  };
+  int x = 0;
+  for (; x + 8 <= w; x += 8) {
+    uint64_t word;
+    std::memcpy(&word, mark + x, sizeof word);
+    for (; word != 0; word &= word - 1) suppress(x + (__builtin_ctzll(word) >> 3));
+  }
+  for (; x < w; ++x) {
+    if (mark[x]) suppress(x);
+  }
+}
+
+// Canny's marks for rows [y0, y1) (reading the magnitude a row beyond them), as suppressRow
+// makes them; the edges (2) are the hysteresis' seeds, pushed on `seeds`.
+void suppressNonMaxima(const cv::Mat& dx, const cv::Mat& dy, int lowSq, int highSq, int y0, int y1,
+                       EdgeMap* out, std::vector<cv::Point>* seeds) {
   const int w = dx.cols;
   // Elements from one magnitude row to the next: the view's storage may be wider than w + 2.
   const int stride = static_cast<int>(out->magnitude.step1());
-  // tan(22.5 deg) in 15-bit fixed point: |dy| < t|dx| is "horizontal gradient".
-  constexpr int kTan22 = 13573;  // round(0.41421356 * 32768)
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "mark k of a word is its byte k");
+  constexpr uint64_t kEdgeBits = 0x0202020202020202;  // marks are 0, 1, 2: bit 1 is an edge
   for (int y = y0; y < y1; ++y) {
+    uchar* mark = out->edges.ptr<uchar>(y);
     const short* gx = dx.ptr<short>(y);
     const short* gy = dy.ptr<short>(y);
     const int* m = out->magnitude.ptr<int>(y + 1) + 1;
-    uchar* mark = out->edges.ptr<uchar>(y);
-    auto suppress = [&](int x) {
-      const int v = m[x];
-      const int ax = std::abs(gx[x]), ay = std::abs(gy[x]);
-      int before, after;  // the two neighbours across the edge
-      if ((ay << 15) < kTan22 * ax) {
-        before = m[x - 1], after = m[x + 1];
-      } else if ((ax << 15) < kTan22 * ay) {
-        before = m[x - stride], after = m[x + stride];
-      } else if ((gx[x] > 0) == (gy[x] > 0)) {
-        before = m[x - stride - 1], after = m[x + stride + 1];
-      } else {
-        before = m[x - stride + 1], after = m[x + stride - 1];
-      }
-      // Strict on one side only: a plateau two pixels wide keeps one of them.
-      if (!(v > before && v >= after)) {
-        mark[x] = 0;
-      } else if (v > highSq) {
-        mark[x] = 2;
-        seeds->push_back(y * w + x);
-      }
-    };
+    // Visiting a candidate costs about what kDenseShare pixels of the branch-free pass do
+    // (measured at 1280x720): a row with more candidates than that share takes the latter.
+    const int candidates = markCandidateRow(m, w, lowSq, mark);
+    if (candidates * kDenseShare > w) {
+      suppressRow(gx, gy, m, stride, w, lowSq, highSq, mark);
+    } else if (candidates > 0) {
+      suppressSparseRow(gx, gy, m, stride, w, highSq, mark);
+    }
     int x = 0;
-    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "mark k of a word is its byte k");
-    for (; x + 8 <= w; x += 8) {
+    for (; x + 8 <= w; x += 8) {  // edges are sparse: eight marks read at a time
       uint64_t word;
       std::memcpy(&word, mark + x, sizeof word);
-      while (word != 0) {
-        const int k = __builtin_ctzll(word) >> 3;
-        word &= ~(uint64_t{0xFF} << (8 * k));
-        suppress(x + k);
+      for (word &= kEdgeBits; word != 0; word &= word - 1) {
+        seeds->emplace_back(x + (__builtin_ctzll(word) >> 3), y);
       }
     }
     for (; x < w; ++x) {
-      if (mark[x]) suppress(x);
+      if (mark[x] == 2) seeds->emplace_back(x, y);
     }
   }
 }
 
 // Canny's hysteresis: every candidate (1) 8-connected to an edge (2) becomes one, from the
 // seeds on `stack` (emptied). Which candidates end up edges does not depend on the seeds' order.
-void followEdges(std::vector<int>* stack, cv::Mat* marks) {
+void followEdges(std::vector<cv::Point>* stack, cv::Mat* marks) {
   const int w = marks->cols, h = marks->rows;
+  const auto visit = [&](uchar* row, int nx, int ny) {
+    if (row[nx] != 1) return;
+    row[nx] = 2;
+    stack->emplace_back(nx, ny);
+  };
   while (!stack->empty()) {
-    const int i = stack->back();
+    const cv::Point p = stack->back();
     stack->pop_back();
-    const int x = i % w, y = i / w;
-    for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
-      uchar* row = marks->ptr<uchar>(ny);
-      for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
-        if (row[nx] != 1) continue;
-        row[nx] = 2;
-        stack->push_back(ny * w + nx);
+    if (p.x > 0 && p.y > 0 && p.x < w - 1 && p.y < h - 1) {  // all eight neighbours exist
+      for (int ny = p.y - 1; ny <= p.y + 1; ++ny) {
+        uchar* row = marks->ptr<uchar>(ny);
+        visit(row, p.x - 1, ny);
+        visit(row, p.x, ny);
+        visit(row, p.x + 1, ny);
       }
+      continue;
+    }
+    for (int ny = std::max(0, p.y - 1); ny <= std::min(h - 1, p.y + 1); ++ny) {
+      uchar* row = marks->ptr<uchar>(ny);
+      for (int nx = std::max(0, p.x - 1); nx <= std::min(w - 1, p.x + 1); ++nx) visit(row, nx, ny);
     }
   }
 }
 
 // Marks of rows [y0, y1) made 255 for an edge (2), 0 for the rest (0 and 1).
 DOCKRING_VECTOR_CLONES void finishMarks(int y0, int y1, cv::Mat* marks) {
+  // The width read once: a store through uchar* may alias marks->cols, which would otherwise be
+  // reloaded on every pixel and keep the loop from vectorising.
+  const int w = marks->cols;
   for (int y = y0; y < y1; ++y) {
     uchar* row = marks->ptr<uchar>(y);
-    for (int x = 0; x < marks->cols; ++x) row[x] = static_cast<uchar>(-(row[x] >> 1));
+    for (int x = 0; x < w; ++x) row[x] = static_cast<uchar>(-(row[x] >> 1));
   }
 }
 
@@ -271,25 +340,26 @@ DOCKRING_VECTOR_CLONES void finishMarks(int y0, int y1, cv::Mat* marks) {
 // magnitude exceeds low^2 and is a maximum across the edge is a candidate; candidates
 // 8-connected to one above high^2 become edges (255). The per-row passes run in
 // out->stripes bands; the hysteresis, which crosses them, on the calling thread.
-void cannyFromDerivatives(double low, double high, EdgeMap* out) {
+// `magnitudeKept`: out->magnitude already holds these derivatives' magnitude.
+void cannyFromDerivatives(double low, double high, bool magnitudeKept, EdgeMap* out) {
   const int w = out->dx.cols, h = out->dx.rows;
-  // The magnitude's border of zeros, so the suppression needs no bounds checks; by memset, as
-  // setTo would allocate for its scalar.
-  std::memset(out->magnitude.ptr<int>(0), 0, sizeof(int) * (w + 2));
-  std::memset(out->magnitude.ptr<int>(h + 1), 0, sizeof(int) * (w + 2));
   // Squared magnitudes are integers: v > t^2 exactly when v > floor(t^2).
   const int lowSq = static_cast<int>(std::min(std::floor(low * low), 2147483647.0));
   const int highSq = static_cast<int>(std::min(std::floor(high * high), 2147483647.0));
   // Marks: 0 no edge, 1 candidate, 2 edge. Written into out->edges, made 0/255 at the end.
-  // First every pixel above the low threshold is a candidate (a vectorised pass with the
-  // magnitude), so the suppression visits only those, eight marks read at a time.
   const int stripes = out->stripes;
-  forStripes(h, stripes,
-             [&](int y0, int y1, int) { markCandidates(out->dx, out->dy, lowSq, y0, y1, out); });
+  if (!magnitudeKept) {  // a rethreshold keeps the magnitude of the same derivatives
+    // Its border of zeros, so the suppression needs no bounds checks; by memset, as setTo
+    // would allocate for its scalar.
+    std::memset(out->magnitude.ptr<int>(0), 0, sizeof(int) * (w + 2));
+    std::memset(out->magnitude.ptr<int>(h + 1), 0, sizeof(int) * (w + 2));
+    forStripes(h, stripes,
+               [&](int y0, int y1, int) { squaredMagnitude(out->dx, out->dy, y0, y1, out); });
+  }
   if (static_cast<int>(out->stripeSeeds.size()) < stripes) out->stripeSeeds.resize(stripes);
   forStripes(h, stripes, [&](int y0, int y1, int s) {
     out->stripeSeeds[s].clear();
-    suppressNonMaxima(out->dx, out->dy, highSq, y0, y1, out, &out->stripeSeeds[s]);
+    suppressNonMaxima(out->dx, out->dy, lowSq, highSq, y0, y1, out, &out->stripeSeeds[s]);
   });
   out->stack.clear();
   for (int s = 0; s < stripes; ++s) {
@@ -340,11 +410,11 @@ void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out)
   }
   forStripes(size.height, stripes,
              [&](int y0, int y1, int) { sobelRows(out->gray, y0, y1, &out->dx, &out->dy); });
-  cannyFromDerivatives(options.cannyLow, options.cannyHigh, out);
+  cannyFromDerivatives(options.cannyLow, options.cannyHigh, /*magnitudeKept=*/false, out);
 }
 
 void rethresholdEdges(double cannyLow, double cannyHigh, EdgeMap* edges) {
-  cannyFromDerivatives(cannyLow, cannyHigh, edges);
+  cannyFromDerivatives(cannyLow, cannyHigh, /*magnitudeKept=*/true, edges);
 }
 
 double medianGradientMagnitude(const EdgeMap& edges, std::vector<int>* scratch) {

@@ -136,6 +136,25 @@ TEST_CASE("the derivatives are cv::Sobel's of the blurred frame") {
   }
 }
 
+TEST_CASE("a rethreshold gives the edges of a fresh pass at its thresholds") {
+  // The second look keeps the first pass's magnitudes: they must be the frame's, border
+  // included, and the first pass's marks must leave nothing behind.
+  const cv::Mat img = noisyRing({500, 380}, 3);
+  dockring::EdgeOptions faint;
+  faint.cannyLow = 14;
+  faint.cannyHigh = 32;
+  dockring::EdgeMap fresh, again;
+  dockring::detectEdges(img, faint, &fresh);
+  dockring::detectEdges(img, {}, &again);
+  CHECK(cv::countNonZero(fresh.edges) > cv::countNonZero(again.edges) + 200);
+  dockring::rethresholdEdges(faint.cannyLow, faint.cannyHigh, &again);
+  CHECK(same(again.edges, fresh.edges));
+  // And back up: edges found at the low thresholds are cleared again.
+  dockring::rethresholdEdges(60, 150, &again);
+  dockring::detectEdges(img, {}, &fresh);
+  CHECK(same(again.edges, fresh.edges));
+}
+
 TEST_CASE("the edge pass in stripes gives the serial result exactly") {
   dockring::EdgeOptions serial, striped;
   serial.stripes = 1;
