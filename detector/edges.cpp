@@ -65,6 +65,10 @@ constexpr int kMinStripeRows = 64;
 // (suppressNonMaxima).
 constexpr int kDenseShare = 16;
 
+// tan(22.5 deg) in 15-bit fixed point, for both suppressions: |dy| < t|dx| is "horizontal
+// gradient", |dx| < t|dy| "vertical", anything else diagonal.
+constexpr int kTan22 = 13573;  // round(0.41421356 * 32768)
+
 // Calls body(firstRow, endRow, stripe) for each of `stripes` bands of `rows`, on OpenCV's pool
 // when there is more than one (the call returns when all are done).
 // Under ThreadSanitizer the stripes run in turn on the calling thread: OpenCV's pool (TBB) is
@@ -196,8 +200,6 @@ DOCKRING_VECTOR_CLONES void squaredMagnitude(const cv::Mat& dx, const cv::Mat& d
 DOCKRING_VECTOR_CLONES void suppressRow(const short* __restrict gx, const short* __restrict gy,
                                         const int* __restrict m, int stride, int w, int lowSq,
                                         int highSq, uchar* __restrict mark) {
-  // tan(22.5 deg) in 15-bit fixed point: |dy| < t|dx| is "horizontal gradient".
-  constexpr int kTan22 = 13573;  // round(0.41421356 * 32768)
   const int* up = m - stride;
   const int* down = m + stride;
   for (int x = 0; x < w; ++x) {
@@ -230,7 +232,6 @@ DOCKRING_VECTOR_CLONES int markCandidateRow(const int* __restrict m, int w, int 
 // eight marks read at a time.
 void suppressSparseRow(const short* gx, const short* gy, const int* m, int stride, int w,
                        int highSq, uchar* mark) {
-  constexpr int kTan22 = 13573;  // as in suppressRow
   const auto suppress = [&](int x) {
     const int v = m[x];
     const int ax = std::abs(gx[x]), ay = std::abs(gy[x]);

@@ -1,3 +1,6 @@
+#include <cmath>
+#include <vector>
+
 #include <catch2/catch.hpp>
 
 #include "detector/edges.h"
@@ -134,6 +137,81 @@ TEST_CASE("the derivatives are cv::Sobel's of the blurred frame") {
     CHECK(same(map.dx, dx));
     CHECK(same(map.dy, dy));
   }
+}
+
+namespace {
+
+// Canny's suppression and hysteresis on `map`'s derivatives written plainly, pixel by pixel,
+// as the reference for the edge pass's two suppressions (dense rows and sparse rows).
+cv::Mat referenceCanny(const dockring::EdgeMap& map, double low, double high) {
+  const int w = map.dx.cols, h = map.dx.rows;
+  const auto magnitude = [&](int x, int y) -> long {
+    if (x < 0 || y < 0 || x >= w || y >= h) return 0;
+    const long gx = map.dx.at<short>(y, x), gy = map.dy.at<short>(y, x);
+    return gx * gx + gy * gy;
+  };
+  cv::Mat marks(h, w, CV_8UC1, cv::Scalar(0));
+  std::vector<cv::Point> stack;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const long v = magnitude(x, y);
+      if (v <= std::floor(low * low)) continue;
+      const double gx = map.dx.at<short>(y, x), gy = map.dy.at<short>(y, x);
+      const double angle = std::abs(std::atan2(gy, gx)) * 180 / M_PI;  // 0..180
+      int ox = 1, oy = 1;                                              // the step across the edge
+      const double t = std::atan(13573.0 / 32768) * 180 / M_PI;        // the pass's tan(22.5 deg)
+      if (angle < t || angle > 180 - t) {
+        oy = 0;
+      } else if (std::abs(angle - 90) < t) {
+        ox = 0;
+      } else if ((gx > 0) != (gy > 0)) {
+        ox = -1;
+      }
+      if (!(v > magnitude(x - ox, y - oy) && v >= magnitude(x + ox, y + oy))) continue;
+      marks.at<uchar>(y, x) = v > std::floor(high * high) ? 2 : 1;
+      if (marks.at<uchar>(y, x) == 2) stack.emplace_back(x, y);
+    }
+  }
+  while (!stack.empty()) {
+    const cv::Point p = stack.back();
+    stack.pop_back();
+    for (int ny = std::max(0, p.y - 1); ny <= std::min(h - 1, p.y + 1); ++ny) {
+      for (int nx = std::max(0, p.x - 1); nx <= std::min(w - 1, p.x + 1); ++nx) {
+        if (marks.at<uchar>(ny, nx) != 1) continue;
+        marks.at<uchar>(ny, nx) = 2;
+        stack.emplace_back(nx, ny);
+      }
+    }
+  }
+  return (marks == 2);
+}
+
+// How many rows of `map` have more candidates (magnitude above `low`) than one in `share`.
+int denseRows(const dockring::EdgeMap& map, double low, int share) {
+  int rows = 0;
+  for (int y = 0; y < map.dx.rows; ++y) {
+    int candidates = 0;
+    for (int x = 0; x < map.dx.cols; ++x) {
+      const double gx = map.dx.at<short>(y, x), gy = map.dy.at<short>(y, x);
+      candidates += gx * gx + gy * gy > std::floor(low * low);
+    }
+    rows += candidates * share > map.dx.cols;
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("the suppression gives the plain per-pixel result on sparse and dense rows") {
+  const cv::Mat img = noisyRing({400, 300}, 4);
+  dockring::EdgeMap map;
+  dockring::detectEdges(img, {}, &map);
+  // The default thresholds leave every row sparse; the second look's make most of them dense.
+  CHECK(denseRows(map, 60, 16) < 30);
+  CHECK(same(map.edges, referenceCanny(map, 60, 150)));
+  dockring::rethresholdEdges(14, 32, &map);
+  CHECK(denseRows(map, 14, 16) > 250);
+  CHECK(same(map.edges, referenceCanny(map, 14, 32)));
 }
 
 TEST_CASE("a rethreshold gives the edges of a fresh pass at its thresholds") {
