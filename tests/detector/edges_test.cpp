@@ -206,7 +206,7 @@ TEST_CASE("the suppression gives the plain per-pixel result on sparse and dense 
   const cv::Mat img = noisyRing({400, 300}, 4);
   dockring::EdgeMap map;
   dockring::detectEdges(img, {}, &map);
-  // The default thresholds leave every row sparse; the second look's make most of them dense.
+  // The default thresholds leave nearly every row sparse; the second look's make most dense.
   CHECK(denseRows(map, 60, 16) < 30);
   CHECK(same(map.edges, referenceCanny(map, 60, 150)));
   dockring::rethresholdEdges(14, 32, &map);
