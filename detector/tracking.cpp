@@ -34,6 +34,8 @@ double turnPerFrame(const Ellipse& before, const Ellipse& now, int gap) {
 std::string TrackingOptions::Check() const {
   if (!(roiScale >= 1.0)) return "tracking.roi_scale must be >= 1";
   if (minRoiSide < 16) return "tracking.min_roi_side must be >= 16";
+  if (!(windowMoveShare >= 0 && windowMoveShare <= 4))
+    return "tracking.window_move_share must be in [0, 4]";
   if (!(maxRoiShare > 0 && maxRoiShare <= 1)) return "tracking.max_roi_share must be in (0, 1]";
   if (!(maxSizeChange > 1)) return "tracking.max_size_change must be > 1";
   if (fullSearchEvery < 1) return "tracking.full_search_every must be >= 1";
@@ -108,8 +110,9 @@ std::optional<cv::Rect> RingTracker::predictWindow(const Ellipse& p, cv::Size fr
   // Half extents of the ellipse's bounding box.
   const double ca = std::cos(p.angleRad), sa = std::sin(p.angleRad);
   const double hx = std::hypot(p.a * ca, p.b * sa), hy = std::hypot(p.a * sa, p.b * ca);
-  const double halfW = std::max(options_.roiScale * hx, options_.minRoiSide / 2.0);
-  const double halfH = std::max(options_.roiScale * hy, options_.minRoiSide / 2.0);
+  const double margin = options_.windowMoveShare * lastMove();
+  const double halfW = std::max(options_.roiScale * hx, options_.minRoiSide / 2.0) + margin;
+  const double halfH = std::max(options_.roiScale * hy, options_.minRoiSide / 2.0) + margin;
   const cv::Rect window = cv::Rect(cv::Point(static_cast<int>(std::floor(p.x - halfW)),
                                              static_cast<int>(std::floor(p.y - halfH))),
                                    cv::Point(static_cast<int>(std::ceil(p.x + halfW)),
@@ -150,8 +153,13 @@ cv::Point RingTracker::arcsOffset() const {
   return answeredBy_ == TrackSearch::Window ? window_.tl() : cv::Point();
 }
 
+double RingTracker::lastMove() const {
+  if (!last_ || !beforeLast_) return 0.0;
+  return std::hypot(last_->x - beforeLast_->x, last_->y - beforeLast_->y) / gap_;
+}
+
 bool RingTracker::searchProfile(const cv::Mat& frame, const Ellipse& p, Detection* result) {
-  const double move = std::hypot(last_->x - beforeLast_->x, last_->y - beforeLast_->y) / gap_;
+  const double move = lastMove();
   const double range = (options_.profileRangeShare * p.a + options_.minProfileRange +
                         options_.profileMoveShare * move) *
                        (1.0 + 0.5 * missed_);

@@ -19,6 +19,9 @@ struct TrackingOptions {
   double roiScale = 1.3;
   // Windows are at least this many pixels on each side (small rings move fast in the image).
   int minRoiSide = 96;
+  // ...and reach this share of the ring's last move a frame further on every side: the motion
+  // model's error grows with the motion (a ring 40 px across moving 50 px a frame at 12 MP).
+  double windowMoveShare = 1.0;
   // A window covering more than this share of the frame is not worth it: search the full frame.
   double maxRoiShare = 0.6;
   // The window's answer counts only when its size is within this factor of the prediction.
@@ -112,6 +115,8 @@ class RingTracker {
 
  private:
   std::optional<cv::Rect> predictWindow(const Ellipse& predicted, cv::Size frame) const;
+  // The centre's move a frame between the last two rings of the track, 0 without two.
+  double lastMove() const;
   // True when semi-axis `a` is within maxSizeChange of the prediction's.
   bool sizeAgrees(double a, double predictedA) const;
   bool searchProfile(const cv::Mat& frame, const Ellipse& predicted, Detection* result);

@@ -157,6 +157,28 @@ TEST_CASE("a small ring moving further a frame than its own size stays on the ch
   }
 }
 
+TEST_CASE("the window reaches as far again as the ring's last move") {
+  // 50 px a frame on a 1600x1200 frame, then 60 px further than predicted: the prediction's
+  // own window (1.3 times the ring's box, 96 px at least) would hold under half of the ring.
+  const auto frame = [](const Ellipse& e) {
+    return dockring::test::ringScene({1600, 1200}, e, 3, 11);
+  };
+  for (const double share : {0.0, 1.0}) {
+    dockring::TrackingOptions options;
+    options.windowMoveShare = share;
+    dockring::RingTracker tracker({}, options);
+    Ellipse ring{300, 500, 20, 17, 0.2};
+    for (int i = 0; i < 3; ++i, ring.x += 50)
+      REQUIRE(tracker.track(frame(ring)).ellipses.size() == 1);
+    ring.x += 60;  // 50 predicted, 110 moved
+    const auto d = tracker.track(frame(ring));
+    INFO("window_move_share " << share);
+    CHECK(tracker.answeredBy() == TrackSearch::Window);
+    CHECK(d.ellipses.size() == (share > 0 ? 1u : 0u));
+    if (!d.ellipses.empty()) CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.9);
+  }
+}
+
 TEST_CASE("a tilted ring's turn and its minor axis' own growth are predicted") {
   dockring::RingTracker tracker;
   // The tilt changing: the ellipse turns 20 degrees a frame and fills out, its major axis kept.
@@ -248,6 +270,9 @@ TEST_CASE("a partly hidden ring is found in the predicted window, in full-frame 
 TEST_CASE("TrackingOptions::Check names bad fields") {
   dockring::TrackingOptions o;
   CHECK(o.Check().empty());
+  o.windowMoveShare = -1;
+  CHECK(o.Check().find("window_move_share") != std::string::npos);
+  o = {};
   o.roiScale = 0.5;
   CHECK(o.Check().find("roi_scale") != std::string::npos);
   o = {};
