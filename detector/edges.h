@@ -37,9 +37,11 @@ struct EdgeMap {
   cv::Mat edges;      // CV_8UC1, 255 on edge pixels
   cv::Mat converted;  // scratch: the input at 8 bits when it came deeper
   cv::Mat rowBlur;    // scratch: CV_16UC1 horizontal pass of the blur
-  cv::Mat columnSum;  // scratch: CV_32SC1, a row per stripe for the blur's vertical pass
-  cv::Mat magnitude;  // scratch: CV_32SC1 squared gradient magnitude, one pixel of zeros around
-  std::vector<cv::Point> stack;                     // scratch: hysteresis
+  // CV_32SC1 squared gradient magnitude, one pixel of zeros around; kept from detectEdges for
+  // rethresholdEdges, which reads it instead of computing it again.
+  cv::Mat magnitude;
+  cv::Mat columnSum;             // scratch: CV_32SC1, a row per stripe for the blur's vertical pass
+  std::vector<cv::Point> stack;  // scratch: hysteresis
   std::vector<std::vector<cv::Point>> stripeSeeds;  // scratch: each stripe's hysteresis seeds
   int stripes = 1;  // the stripes the last detectEdges split the frame into, reused by rethreshold
   // The allocations behind gray, dx, dy, edges, rowBlur, magnitude and columnSum, which are
