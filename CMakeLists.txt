@@ -24,7 +24,8 @@ if(DOCKRING_FUZZ)
     message(FATAL_ERROR "DOCKRING_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
   endif()
   # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_compile_options(-fsanitize=fuzzer-no-link
+    -fsanitize-coverage-ignorelist=${CMAKE_SOURCE_DIR}/tests/fuzz/coverage_ignore.txt)
 endif()
 
 # The pure detector alone and its tests: what the arm64 cross build runs under qemu-user
