@@ -297,9 +297,7 @@ bool EllipseDetector::refitSupported(int count, DetectedEllipse* c) {
   wide.supportRadius = ro.gatherRadius;
   Ellipse e = c->ellipse;
   for (int round = 0; round < ro.rounds; ++round) {
-    refinePoints_.clear();
-    gatherSupport(edges_, e, c->polarity, wide, &refinePoints_);
-    if (refinePoints_.size() < 6 || !fitEllipseDirect(refinePoints_, &e)) return false;
+    if (!fitToSupport(edges_, e, c->polarity, wide, &refinePoints_, &e)) return false;
     if (e.b < options_.fit.minSemiAxis || e.b < options_.fit.minAxisRatio * e.a) return false;
   }
   c->arcScore = arcScore(arcs_.points, ranges_, e, validation_.inlierDistance);

@@ -87,15 +87,21 @@ void gatherSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
   }
 }
 
+bool fitToSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                  const ValidationOptions& validation, std::vector<Eigen::Vector2d>* scratch,
+                  Ellipse* out) {
+  scratch->clear();
+  gatherSupport(edges, e, polarity, validation, scratch);
+  return fitEllipseDirect(*scratch, out);  // refuses fewer than six points
+}
+
 void refineEllipse(const EdgeMap& edges, const ValidationOptions& validation,
                    const RefinementOptions& options, std::vector<Eigen::Vector2d>* scratch,
                    DetectedEllipse* d) {
   if (!options.enabled) return;
   for (int it = 0; it < options.iterations; ++it) {
-    scratch->clear();
-    gatherSupport(edges, d->ellipse, d->polarity, validation, scratch);
     Ellipse refit;
-    if (!fitEllipseDirect(*scratch, &refit)) return;
+    if (!fitToSupport(edges, d->ellipse, d->polarity, validation, scratch, &refit)) return;
     const PerimeterSupport s = perimeterSupport(edges, refit, d->polarity, validation);
     if (s.support < d->support || s.insideShare < validation.minInsideShare) return;
     d->ellipse = refit;

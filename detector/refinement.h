@@ -56,6 +56,13 @@ Eigen::Vector2d subpixelEdge(const EdgeMap& edges, int x, int y);
 void gatherSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
                    const ValidationOptions& validation, std::vector<Eigen::Vector2d>* points);
 
+// The direct fit to the edge pixels backing the perimeter of `e` (gatherSupport), into `out`
+// (which may be `e`); false when fewer than six back it or the fit is no ellipse. `scratch`
+// holds the points.
+bool fitToSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                  const ValidationOptions& validation, std::vector<Eigen::Vector2d>* scratch,
+                  Ellipse* out);
+
 // Refits `d` in place; keeps the old fit when the new one has less perimeter support.
 void refineEllipse(const EdgeMap& edges, const ValidationOptions& validation,
                    const RefinementOptions& options, std::vector<Eigen::Vector2d>* scratch,

@@ -39,3 +39,25 @@ TEST_CASE("refinement moves a rough fit onto the drawn ellipse") {
   CHECK(std::abs(d.ellipse.a - truth.a) < 0.3);
   CHECK(std::abs(d.ellipse.b - truth.b) < 0.3);
 }
+
+TEST_CASE(
+    "the fit to a rough ellipse's support lands on the drawn one; nothing to back it, no fit") {
+  const dockring::Ellipse truth{150, 110, 60, 38, -0.4};
+  const cv::Mat img = dockring::test::ellipseImage({300, 220}, truth, 40, 200);
+  dockring::EdgeMap map;
+  dockring::detectEdges(img, {}, &map);
+  dockring::Ellipse rough = truth;
+  rough.y -= 1.0;
+  rough.b += 0.8;
+  const dockring::ValidationOptions v;
+  std::vector<Eigen::Vector2d> scratch;
+  REQUIRE(dockring::fitToSupport(map, rough, dockring::Polarity::DarkInside, v, &scratch, &rough));
+  CHECK(scratch.size() > 100);
+  CHECK(std::hypot(rough.x - truth.x, rough.y - truth.y) < 0.2);
+  CHECK(std::abs(rough.b - truth.b) < 0.3);
+  // The other polarity backs none of it.
+  dockring::Ellipse none = truth;
+  CHECK_FALSE(
+      dockring::fitToSupport(map, truth, dockring::Polarity::BrightInside, v, &scratch, &none));
+  CHECK(none.x == truth.x);  // left as it was
+}
