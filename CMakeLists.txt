@@ -23,7 +23,8 @@ if(DOCKRING_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "DOCKRING_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
   endif()
-  # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
+  # Coverage instrumentation everywhere but the sources tests/fuzz/coverage_ignore.txt names;
+  # only the fuzz targets link libFuzzer's main.
   add_compile_options(-fsanitize=fuzzer-no-link
     -fsanitize-coverage-ignorelist=${CMAKE_SOURCE_DIR}/tests/fuzz/coverage_ignore.txt)
 endif()
