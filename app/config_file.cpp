@@ -75,6 +75,8 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"visible", "crossing_reach", &o.visible.crossingReach},
       {"visible", "crossing_cosine", &o.visible.crossingCosine},
       {"visible", "crossing_parallel", &o.visible.crossingParallel},
+      {"visible", "one_sided_crossing", &o.visible.oneSidedCrossing},
+      {"visible", "one_sided_max_partner_scale", &o.visible.oneSidedMaxPartnerScale},
       {"visible", "min_occluder_contrast", &o.visible.minOccluderContrast},
       {"visible", "min_visible_share", &o.visible.minVisibleShare},
       {"visible", "min_support", &o.visible.minSupport},

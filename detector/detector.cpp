@@ -277,11 +277,23 @@ bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse
   // Otherwise judged on the part in view: a long gap counts against the candidate unless an
   // occluder or the frame edge explains it (a crescent's or a partial circle's does not).
   const double bar = count == 2 ? vo.minSupportTwoArcs : vo.minSupport;
-  const VisibleSupport v =
-      visibleSupport(edges_, e, c->polarity, validation_, vo, &sampleStates_, bar);
+  VisibleSupportOptions twoSided = vo;
+  twoSided.oneSidedCrossing = false;
+  VisibleSupport v =
+      visibleSupport(edges_, e, c->polarity, validation_, twoSided, &sampleStates_, bar);
   const double minVisible = e.a < vo.smallRing ? vo.minVisibleShareSmall : vo.minVisibleShare;
-  if (v.visibleShare < minVisible || v.support < bar || v.explainedGaps > vo.maxGaps) {
-    return false;
+  auto passes = [&](const VisibleSupport& s) {
+    return s.visibleShare >= minVisible && s.support >= bar && s.explainedGaps <= vo.maxGaps;
+  };
+  if (!passes(v)) {
+    // An occluder as dark as the hatch leaves crossings outside only; a dark disk with a bar
+    // joined to it looks the same, so only a ring with its face's outer edge near may use them.
+    if (!vo.oneSidedCrossing) return false;
+    v = visibleSupport(edges_, e, c->polarity, validation_, vo, &sampleStates_, bar);
+    if (!passes(v)) return false;
+    const double partner = concentricPartner(edges_, e, c->polarity, validation_,
+                                             options_.concentric, &partnerScratch_);
+    if (partner <= 0 || partner > vo.oneSidedMaxPartnerScale) return false;
   }
   c->tightSupport *= v.support / std::max(c->support, 1e-9);
   c->support = v.support;

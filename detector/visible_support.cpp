@@ -19,6 +19,7 @@ std::string VisibleSupportOptions::Check() const {
   if (!(crossingParallel >= 0 && crossingParallel <= 1)) {
     return "visible.crossing_parallel must be in [0, 1]";
   }
+  if (!(oneSidedMaxPartnerScale > 1)) return "visible.one_sided_max_partner_scale must be > 1";
   if (!(minVisibleShare > 0 && minVisibleShare <= 1)) {
     return "visible.min_visible_share must be in (0, 1]";
   }
@@ -130,6 +131,11 @@ bool crossedAt(const EdgeMap& edges, const Ellipse& e, double t,
       side = g / len;
       break;
     }
+  }
+  // An occluder of the inside's own grey shows no edge inside: its outside crossing alone
+  // (the gap's grey must still differ from the face's, see `covered`).
+  if (options.oneSidedCrossing && inside.squaredNorm() == 0 && outside.squaredNorm() > 0) {
+    return true;
   }
   if (inside.squaredNorm() == 0 || outside.squaredNorm() == 0) return false;
   // One outline across the ellipse: its two sides run alike (the gradient may flip sign where

@@ -36,6 +36,13 @@ struct VisibleSupportOptions {
   // The crossing edges inside and outside are one occluder's outline: their gradients are
   // parallel (either sign) to this cosine at least. 0 accepts any two edges.
   double crossingParallel = 0.7;
+  // When the two-sided test fails, a gap's end may be explained by a crossing edge outside
+  // alone: an occluder as grey as the inside (a bar as dark as the hatch) shows no edge inside.
+  bool oneSidedCrossing = true;
+  // ... but only for a candidate with a concentric partner (the face's outer edge) within this
+  // scale: a dark disk with a dark bar joined to it, or a partial circle, shows the same
+  // one-sided ends, and a partner farther out was the disk's own outline in the tuning sets.
+  double oneSidedMaxPartnerScale = 1.5;
   // Along an explained gap (not one the frame edge ends) the ellipse's grey differs from the
   // face's just outside the backed part by at least this many grey levels: something else lies
   // over it. Where the face itself shows through (a crescent's bite, a partial circle's gap)

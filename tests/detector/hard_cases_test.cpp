@@ -80,6 +80,40 @@ TEST_CASE("a bar across a fifth of the ring: found, with the share seen reported
   CHECK(visible == Approx(0.8).margin(0.02));
 }
 
+// An arm of the hatch's own grey across a quarter of the ring: where it crosses the hatch's
+// edge there is an edge outside only.
+HardSceneSpec darkArmSpec() {
+  HardSceneSpec s = ringSpec(HardCondition::Bar);
+  s.occluders.push_back(diagonalBar(0));
+  s.occluders.back().grey = s.hatch;
+  growUntilVisible(&s, 0.75, &HardOccluder::radius);
+  return s;
+}
+
+TEST_CASE("an arm as dark as the hatch across a quarter of the ring: found", "[hard]") {
+  const HardSceneSpec s = darkArmSpec();
+  CHECK(ringIoU(s) >= 0.8);
+  dockring::DetectorOptions twoSidedOnly;
+  twoSidedOnly.visible.oneSidedCrossing = false;
+  CHECK(ringIoU(s, nullptr, twoSidedOnly) < 0.8);
+}
+
+TEST_CASE("a dark disk with an arm as dark as it joined: not the ring", "[hard]") {
+  // The same picture with no ring face (the disk on the body itself). The outside crossings
+  // explain the disk's gaps as well as the ring's; nothing concentric vouches for the disk.
+  HardSceneSpec s = darkArmSpec();
+  s.body = 150;
+  s.face = s.body;
+  CHECK_FALSE(anyRing(s));
+  dockring::EdgeMap edges;
+  dockring::detectEdges(dockring::renderHardScene(s).image, {}, &edges);
+  std::vector<uint8_t> scratch;
+  const auto v =
+      dockring::visibleSupport(edges, s.ring, dockring::Polarity::DarkInside, {}, {}, &scratch);
+  CHECK(v.explainedGaps == 2);
+  CHECK(v.support > 0.9);
+}
+
 TEST_CASE("a blob over 40 % of the ring: found", "[hard]") {
   HardSceneSpec s = ringSpec(HardCondition::Blob);
   HardOccluder blob;
@@ -110,9 +144,9 @@ TEST_CASE("a ring of 7 px inner radius: found", "[hard]") {
 }
 
 TEST_CASE("a ring whose arcs fit loosely is refitted to its perimeter's edges: found", "[hard]") {
-  // Still 89 of the tuning seed: an arm hides 38 % of a 23 x 13 px ring; the arcs left beside
-  // it fit an ellipse that misses the far side until refitted.
-  const HardSceneSpec s = dockring::hardSceneSpec(1, 89, 330);
+  // Still 1 of the tuning seed: an arm hides 35 % of a 22 px ring; the arcs left beside it fit
+  // an ellipse that misses the far side until refitted.
+  const HardSceneSpec s = dockring::hardSceneSpec(1, 1, 330);
   REQUIRE(s.condition == HardCondition::Bar);
   CHECK(ringIoU(s) >= 0.8);
   dockring::DetectorOptions noRefit;
