@@ -77,6 +77,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"visible", "crossing_parallel", &o.visible.crossingParallel},
       {"visible", "one_sided_crossing", &o.visible.oneSidedCrossing},
       {"visible", "one_sided_max_partner_scale", &o.visible.oneSidedMaxPartnerScale},
+      {"visible", "one_sided_max_other_polarity", &o.visible.oneSidedMaxOtherPolarity},
       {"visible", "min_occluder_contrast", &o.visible.minOccluderContrast},
       {"visible", "min_visible_share", &o.visible.minVisibleShare},
       {"visible", "min_support", &o.visible.minSupport},

@@ -294,6 +294,14 @@ bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse
     const double partner = concentricPartner(edges_, e, c->polarity, validation_,
                                              options_.concentric, &partnerScratch_);
     if (partner <= 0 || partner > vo.oneSidedMaxPartnerScale) return false;
+    // Under a dark arm the hidden part shows no edge; a round part's outline that goes on
+    // around against a darker background (an end effector's disk over black space) shows
+    // the other polarity there.
+    const Polarity other =
+        c->polarity == Polarity::DarkInside ? Polarity::BrightInside : Polarity::DarkInside;
+    if (perimeterSupport(edges_, e, other, validation_).support > vo.oneSidedMaxOtherPolarity) {
+      return false;
+    }
   }
   c->tightSupport *= v.support / std::max(c->support, 1e-9);
   c->support = v.support;

@@ -20,6 +20,9 @@ std::string VisibleSupportOptions::Check() const {
     return "visible.crossing_parallel must be in [0, 1]";
   }
   if (!(oneSidedMaxPartnerScale > 1)) return "visible.one_sided_max_partner_scale must be > 1";
+  if (!(oneSidedMaxOtherPolarity >= 0 && oneSidedMaxOtherPolarity <= 1)) {
+    return "visible.one_sided_max_other_polarity must be in [0, 1]";
+  }
   if (!(minVisibleShare > 0 && minVisibleShare <= 1)) {
     return "visible.min_visible_share must be in (0, 1]";
   }

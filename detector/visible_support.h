@@ -43,6 +43,8 @@ struct VisibleSupportOptions {
   // scale: a dark disk with a dark bar joined to it, or a partial circle, shows the same
   // one-sided ends, and a partner farther out was the disk's own outline in the tuning sets.
   double oneSidedMaxPartnerScale = 1.5;
+  // ... and whose perimeter has at most this share backed by edges of the other polarity.
+  double oneSidedMaxOtherPolarity = 0.05;
   // Along an explained gap (not one the frame edge ends) the ellipse's grey differs from the
   // face's just outside the backed part by at least this many grey levels: something else lies
   // over it. Where the face itself shows through (a crescent's bite, a partial circle's gap)

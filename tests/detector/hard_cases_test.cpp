@@ -5,6 +5,7 @@
 #include "detector/detector.h"
 #include "detector/tracking.h"
 #include "synth/hard_scene.h"
+#include "synth/synth_sequence.h"
 
 namespace {
 
@@ -112,6 +113,25 @@ TEST_CASE("a dark disk with an arm as dark as it joined: not the ring", "[hard]"
       dockring::visibleSupport(edges, s.ring, dockring::Polarity::DarkInside, {}, {}, &scratch);
   CHECK(v.explainedGaps == 2);
   CHECK(v.support > 0.9);
+}
+
+TEST_CASE("an arm's round end between black space and the Earth: not the ring", "[hard]") {
+  // Frame 81 of the bench's 480x360 approach (seed 1), one without the ring: the end
+  // effector's grey disk is dark against the Earth below and bright against space above,
+  // where the Earth's limb crossing it explains the gap from outside. The disk's outline goes
+  // on there with the other polarity, which no dark arm over a hatch's edge shows.
+  dockring::ApproachOptions approach;
+  approach.width = 480;
+  approach.height = 360;
+  approach.negatives = 50;
+  const dockring::SynthFrame f = dockring::SynthSequence(approach).frame(81);
+  REQUIRE_FALSE(f.truth);
+  dockring::EllipseDetector detector;
+  CHECK(detector.detect(f.image, dockring::DetectMode::Ring).ellipses.empty());
+  dockring::DetectorOptions anyPolarity;
+  anyPolarity.visible.oneSidedMaxOtherPolarity = 1;
+  dockring::EllipseDetector lenient(anyPolarity);
+  CHECK_FALSE(lenient.detect(f.image, dockring::DetectMode::Ring).ellipses.empty());
 }
 
 TEST_CASE("a blob over 40 % of the ring: found", "[hard]") {
