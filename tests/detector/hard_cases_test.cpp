@@ -62,6 +62,14 @@ HardOccluder diagonalBar(double radius) {
   return bar;
 }
 
+// The visible-part test of dark-inside ellipse `e` on the edges of the spec's rendered still.
+dockring::VisibleSupport visibleSupportOn(const HardSceneSpec& spec, const dockring::Ellipse& e) {
+  dockring::EdgeMap edges;
+  dockring::detectEdges(dockring::renderHardScene(spec).image, {}, &edges);
+  std::vector<uint8_t> scratch;
+  return dockring::visibleSupport(edges, e, dockring::Polarity::DarkInside, {}, {}, &scratch);
+}
+
 HardSceneSpec negativeSpec(HardNegative kind, double param) {
   HardSceneSpec s = ringSpec(HardCondition::Clean);
   s.negative = kind;
@@ -106,11 +114,7 @@ TEST_CASE("a dark disk with an arm as dark as it joined: not the ring", "[hard]"
   s.body = 150;
   s.face = s.body;
   CHECK_FALSE(anyRing(s));
-  dockring::EdgeMap edges;
-  dockring::detectEdges(dockring::renderHardScene(s).image, {}, &edges);
-  std::vector<uint8_t> scratch;
-  const auto v =
-      dockring::visibleSupport(edges, s.ring, dockring::Polarity::DarkInside, {}, {}, &scratch);
+  const auto v = visibleSupportOn(s, s.ring);
   CHECK(v.explainedGaps == 2);
   CHECK(v.support > 0.9);
 }
@@ -220,11 +224,7 @@ TEST_CASE("the visible part: an occluder's gaps are explained, a partial circle'
   HardSceneSpec s = ringSpec(HardCondition::Bar);
   s.occluders.push_back(diagonalBar(18));
   s.degradation.noiseSigma = 0;
-  dockring::EdgeMap edges;
-  dockring::detectEdges(dockring::renderHardScene(s).image, {}, &edges);
-  std::vector<uint8_t> scratch;
-  const auto v =
-      dockring::visibleSupport(edges, s.ring, dockring::Polarity::DarkInside, {}, {}, &scratch);
+  const auto v = visibleSupportOn(s, s.ring);
   CHECK(v.explainedGaps == 2);
   CHECK(v.support > 0.95);
   CHECK(v.visibleShare == Approx(dockring::visibleShare(s.ring, s.occluders, s.size)).margin(0.04));
@@ -232,9 +232,7 @@ TEST_CASE("the visible part: an occluder's gaps are explained, a partial circle'
   // The same ellipse over a disk with a third cut out: the cut's gap stays unexplained.
   HardSceneSpec cut = negativeSpec(HardNegative::PartialCircle, 0.33);
   cut.degradation.noiseSigma = 0;
-  dockring::detectEdges(dockring::renderHardScene(cut).image, {}, &edges);
-  const auto c = dockring::visibleSupport(edges, cut.distractor, dockring::Polarity::DarkInside, {},
-                                          {}, &scratch);
+  const auto c = visibleSupportOn(cut, cut.distractor);
   CHECK(c.explainedGaps == 0);
   CHECK(c.support < 0.75);
 }
