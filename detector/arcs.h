@@ -31,6 +31,10 @@ enum class ArcQuadrant : uint8_t { I = 0, II = 1, III = 2, IV = 3 };
 // Which side of the boundary is brighter.
 enum class Polarity : int8_t { DarkInside = 1, BrightInside = -1 };
 
+inline Polarity opposite(Polarity p) {
+  return p == Polarity::DarkInside ? Polarity::BrightInside : Polarity::DarkInside;
+}
+
 struct ArcOptions {
   // T_p: arcs with fewer pixels are dropped.
   int minLength = 12;

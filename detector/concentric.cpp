@@ -58,14 +58,13 @@ double modeOf(std::vector<double>* hits, double width) {
 double concentricPartner(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
                          const ValidationOptions& validation, const ConcentricOptions& o,
                          std::vector<double>* scratch) {
-  const Polarity opposite =
-      polarity == Polarity::DarkInside ? Polarity::BrightInside : Polarity::DarkInside;
+  const Polarity other = opposite(polarity);
   double bestScale = 0, bestSupport = o.minSupport;
   const double pixel = 1.0 / std::max(1.0, e.b);  // one pixel, as a scale, at worst
   for (const auto& [lo, hi] :
        {std::make_pair(o.outerMin, o.outerMax), std::make_pair(o.innerMin, o.innerMax)}) {
     scratch->clear();
-    rayHits(edges, e, opposite, validation.supportCosine, lo, hi, scratch);
+    rayHits(edges, e, other, validation.supportCosine, lo, hi, scratch);
     const double mode = modeOf(scratch, 1.5 * pixel);
     if (mode <= 0) continue;
     // The ray hits cluster where the partner is; the perimeter support at that scale decides.
@@ -73,7 +72,7 @@ double concentricPartner(const EdgeMap& edges, const Ellipse& e, Polarity polari
       Ellipse s = e;
       s.a *= scale;
       s.b *= scale;
-      const PerimeterSupport p = perimeterSupport(edges, s, opposite, validation, bestSupport);
+      const PerimeterSupport p = perimeterSupport(edges, s, other, validation, bestSupport);
       if (p.insideShare > 0.3 && p.support >= bestSupport) {
         bestSupport = p.support;
         bestScale = scale;

@@ -297,16 +297,16 @@ bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse
     // Under a dark arm the hidden part shows no edge; a round part's outline that goes on
     // around against a darker background (an end effector's disk over black space) shows
     // the other polarity there.
-    const Polarity other =
-        c->polarity == Polarity::DarkInside ? Polarity::BrightInside : Polarity::DarkInside;
-    if (perimeterSupport(edges_, e, other, validation_).support > vo.oneSidedMaxOtherPolarity) {
-      return false;
-    }
+    if (otherPolaritySupport(e, c->polarity) > vo.oneSidedMaxOtherPolarity) return false;
   }
   c->tightSupport *= v.support / std::max(c->support, 1e-9);
   c->support = v.support;
   c->visibleShare = v.visibleShare;
   return true;
+}
+
+double EllipseDetector::otherPolaritySupport(const Ellipse& e, Polarity polarity) const {
+  return perimeterSupport(edges_, e, opposite(polarity), validation_).support;
 }
 
 bool EllipseDetector::refitSupported(int count, DetectedEllipse* c) {
@@ -324,9 +324,7 @@ bool EllipseDetector::refitSupported(int count, DetectedEllipse* c) {
   if (c->arcScore <= validation_.minArcScore) return false;
   // The refit makes a neat ellipse of any round outline: one that is the other polarity along
   // part of its perimeter (an arm's grey end against black space) is not a hatch's edge.
-  const Polarity other =
-      c->polarity == Polarity::DarkInside ? Polarity::BrightInside : Polarity::DarkInside;
-  if (perimeterSupport(edges_, e, other, validation_).support > ro.maxOtherPolarity) return false;
+  if (otherPolaritySupport(e, c->polarity) > ro.maxOtherPolarity) return false;
   c->ellipse = e;
   return options_.visible.enabled ? ringSupported(e, count, c) : wholeSupported(e, count, c);
 }

@@ -175,6 +175,8 @@ class EllipseDetector {
   // A candidate whose arcs gave a loose fit, refitted to the edges along its perimeter
   // (RefitOptions) and validated again.
   bool refitSupported(int count, DetectedEllipse* c);
+  // Share of `e`'s perimeter backed by edges of the polarity opposite `polarity`.
+  double otherPolaritySupport(const Ellipse& e, Polarity polarity) const;
   // Ring mode at a reduced scale, refitted at full resolution (CoarseOptions); false when the
   // frame is small enough for the direct path.
   bool detectCoarse(const cv::Mat& image, Detection* out);
