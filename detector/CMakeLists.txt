@@ -12,6 +12,7 @@ add_library(dockring_detector
   profile_search.cpp
   refinement.cpp
   selection.cpp
+  thin_band.cpp
   tracking.cpp
   validation.cpp
   visible_support.cpp

@@ -225,6 +225,7 @@ void emitArc(const EdgeMap& edges, const ArcOptions& options, int gradQuadrant,
   Arc arc;
   classifyArc(gradQuadrant, reversed ? -sagitta : sagitta, &arc.quadrant, &arc.polarity);
   if (arc.polarity == Polarity::BrightInside && !options.keepBrightInside) return;
+  if (arc.polarity == Polarity::DarkInside && !options.keepDarkInside) return;
   arc.begin = static_cast<int>(out->points.size());
   out->points.insert(out->points.end(), comp.begin() + begin, comp.begin() + end);
   arc.end = static_cast<int>(out->points.size());

@@ -52,8 +52,10 @@ struct ArcOptions {
   int cornerMinStraight = 6;
   // How many pixels at each end are averaged for the end normals used by the tangent test.
   int endNormalPixels = 5;
-  // Keep arcs of bright-inside ellipses (needed only by the all-ellipses mode).
+  // Keep arcs of bright-inside ellipses (needed only by the all-ellipses mode)...
   bool keepBrightInside = true;
+  // ... and of dark-inside ones (off only for ring mode's look for a thin band's rim).
+  bool keepDarkInside = true;
 
   std::string Check() const;
 };

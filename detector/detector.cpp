@@ -75,7 +75,7 @@ std::string DetectorOptions::Check() const {
   for (const std::string& problem :
        {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
         selection.Check(), refinement.Check(), refit.Check(), visible.Check(), secondLook.Check(),
-        concentric.Check(), all.Check(), coarse.Check()}) {
+        thinBand.Check(), concentric.Check(), all.Check(), coarse.Check()}) {
     if (!problem.empty()) return problem;
   }
   return "";
@@ -202,6 +202,9 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
       }
     }
   }
+  if (mode == DetectMode::Ring && result.ellipses.empty() && options_.thinBand.enabled) {
+    findThinBandRing(image, arcOptions, &result);
+  }
 
   auto t = Clock::now();
   for (auto& e : result.ellipses) {
@@ -209,6 +212,41 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   }
   result.ms.refine = msSince(t);
   result.ms.total = msSince(start);
+}
+
+bool EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptions,
+                                       Detection* result) {
+  // The first look's thresholds, bright-inside arcs alone: the rims' outlines.
+  arcOptions.minLength = options_.arcs.minLength;
+  arcOptions.keepBrightInside = true;
+  arcOptions.keepDarkInside = false;
+  grouping_ = options_.grouping;
+  candidates_.clear();
+  search(image, options_.edges, arcOptions, &result->ms, /*sameDerivatives=*/true);
+  const auto t = Clock::now();
+  keepDistinct(options_.selection, &candidates_, &polygonScratch_);
+  const ThinBandOptions& o = options_.thinBand;
+  int rims = 0;
+  bool found = false;
+  for (const DetectedEllipse& rim : candidates_) {
+    if (rims >= o.maxRims) break;
+    if (rim.polarity != Polarity::BrightInside || rim.support < o.minRimSupport) continue;
+    ++rims;
+    DetectedEllipse band;
+    if (!findThinBand(image, rim.ellipse, o, options_.concentric, options_.fit, validation_,
+                      &thinBandScratch_, &band) ||
+        band.ellipse.a < options_.selection.minRingSemiAxis) {
+      continue;
+    }
+    // What is drawn: the band's outer edge as found along the normals.
+    arcs_.points = thinBandScratch_.outer.arcs.points;
+    arcs_.arcs = thinBandScratch_.outer.arcs.arcs;
+    result->ellipses.push_back(band);
+    found = true;
+    break;
+  }
+  result->ms.validate += msSince(t);
+  return found;
 }
 
 void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOptions,

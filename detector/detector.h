@@ -17,6 +17,7 @@
 #include "detector/profile_search.h"
 #include "detector/refinement.h"
 #include "detector/selection.h"
+#include "detector/thin_band.h"
 #include "detector/validation.h"
 #include "detector/visible_support.h"
 
@@ -124,6 +125,7 @@ struct DetectorOptions {
   RefitOptions refit;
   VisibleSupportOptions visible;
   SecondLookOptions secondLook;
+  ThinBandOptions thinBand;
   ConcentricOptions concentric;
   AllModeOptions all;
   CoarseOptions coarse;
@@ -177,6 +179,9 @@ class EllipseDetector {
   bool refitSupported(int count, DetectedEllipse* c);
   // Share of `e`'s perimeter backed by edges of the polarity opposite `polarity`.
   double otherPolaritySupport(const Ellipse& e, Polarity polarity) const;
+  // Ring mode's last look at a frame with no ring: the frame's bright-inside outlines, each
+  // looked inside for a band too thin for the edge map (ThinBandOptions); true when found.
+  bool findThinBandRing(const cv::Mat& image, ArcOptions arcOptions, Detection* result);
   // Ring mode at a reduced scale, refitted at full resolution (CoarseOptions); false when the
   // frame is small enough for the direct path.
   bool detectCoarse(const cv::Mat& image, Detection* out);
@@ -208,6 +213,7 @@ class EllipseDetector {
   cv::Mat reduced_;
   std::unique_ptr<EllipseDetector> coarseDetector_;
   ProfileScratch coarseProfile_;
+  ThinBandScratch thinBandScratch_;
 };
 
 }  // namespace dockring
