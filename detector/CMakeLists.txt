@@ -2,6 +2,7 @@
 # edge pass may run in stripes on OpenCV's pool).
 add_library(dockring_detector
   arcs.cpp
+  blur_correction.cpp
   concentric.cpp
   coarse_search.cpp
   detector.cpp

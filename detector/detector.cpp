@@ -75,7 +75,8 @@ std::string DetectorOptions::Check() const {
   for (const std::string& problem :
        {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
         selection.Check(), refinement.Check(), refit.Check(), visible.Check(), secondLook.Check(),
-        thinBand.Check(), concentric.Check(), all.Check(), coarse.Check()}) {
+        thinBand.Check(), blurCorrection.Check(), concentric.Check(), all.Check(),
+        coarse.Check()}) {
     if (!problem.empty()) return problem;
   }
   return "";
@@ -209,6 +210,10 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   auto t = Clock::now();
   for (auto& e : result.ellipses) {
     refineEllipse(edges_, validation_, options_.refinement, &refinePoints_, &e);
+  }
+  // A defocused ring comes out small where its face is thin: corrected for its neighbour.
+  if (mode == DetectMode::Ring && options_.blurCorrection.enabled && !result.ellipses.empty()) {
+    correctForBlur(edges_.gray, options_.blurCorrection, &blurScratch_, &result.ellipses[0]);
   }
   result.ms.refine = msSince(t);
   result.ms.total = msSince(start);

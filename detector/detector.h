@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "detector/arcs.h"
+#include "detector/blur_correction.h"
 #include "detector/concentric.h"
 #include "detector/edges.h"
 #include "detector/ellipse_fit.h"
@@ -126,6 +127,7 @@ struct DetectorOptions {
   VisibleSupportOptions visible;
   SecondLookOptions secondLook;
   ThinBandOptions thinBand;
+  BlurCorrectionOptions blurCorrection;
   ConcentricOptions concentric;
   AllModeOptions all;
   CoarseOptions coarse;
@@ -214,6 +216,7 @@ class EllipseDetector {
   std::unique_ptr<EllipseDetector> coarseDetector_;
   ProfileScratch coarseProfile_;
   ThinBandScratch thinBandScratch_;
+  BlurScratch blurScratch_;
 };
 
 }  // namespace dockring

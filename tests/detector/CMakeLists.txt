@@ -3,6 +3,7 @@
 set(DETECTOR_CORE_TESTS
   ../catch_main.cpp
   arcs_test.cpp
+  blur_correction_test.cpp
   coarse_search_test.cpp
   edges_test.cpp
   ellipse_fit_test.cpp
