@@ -2,7 +2,7 @@
 // face's outer edge a few pixels beyond it overlap: the stronger one pulls the other's gradient
 // peak away from itself, so the fitted ellipse comes out up to 3 px small where the face is
 // thin (its minor axis). Along the ring's normals the intensity is fitted by the model of two
-// blurred steps, and the ring refitted to the first step's place.
+// blurred steps, and the ring refitted where the model says the found edge is off its step.
 #pragma once
 
 #include <string>
@@ -53,8 +53,10 @@ struct BlurScratch {
 
 // The blur of `ring`'s boundary in `gray` (8-bit), estimated by fitting two blurred steps (the
 // boundary and its concentric partner, ring.partnerScale) along its normals; when it is at
-// least options.minSigma, ring.ellipse is refitted to the boundary's step. Returns the blur's
-// sigma, or 0 when the ring has no partner or too few normals lie inside the image.
+// least options.minSigma, ring.ellipse is moved by the bias the model puts on the edge's
+// gradient peak (its partner's pull, its own curvature) and refitted. Returns the blur's sigma
+// (a quick estimate when that is well under options.minSigma, with no fit), or 0 when the ring
+// has no partner or too few normals lie inside the image.
 double correctForBlur(const cv::Mat& gray, const BlurCorrectionOptions& options,
                       BlurScratch* scratch, DetectedEllipse* ring);
 
