@@ -290,7 +290,7 @@ double correctForBlur(const cv::Mat& gray, const BlurCorrectionOptions& options,
   // Where the ring bends within a sigma the model of a straight step is wrong: left as found.
   if (e.b * e.b / e.a < sigma) return sigma;
 
-  // The middle level (the face, or the band look's band) is all the fit knows least where the
+  // The middle level (the face, or the band look's band) is what the fit knows least where the
   // face is thin: there a narrower, brighter face fits nearly as well as the true one. It is
   // taken from the normals where the face is over 2 sigma wide, then held on every normal.
   std::vector<double>& middles = scratch->residuals;
