@@ -199,19 +199,14 @@ double modelPeak(const StepFit& fit, const Eigen::Vector3d& levels, double sigma
   return peak;
 }
 
-}  // namespace
-
-double correctForBlur(const cv::Mat& gray, const BlurCorrectionOptions& options,
-                      BlurScratch* scratch, DetectedEllipse* ring) {
-  if (ring->partnerScale <= 0 || gray.type() != CV_8UC1) return 0;
-  const Ellipse& e = ring->ellipse;
+// The normals of `e` whose whole profile lies in the image, into scratch->normals, their
+// profiles not yet sampled.
+void collectNormals(const Ellipse& e, double partnerScale, cv::Size size,
+                    const BlurCorrectionOptions& options, BlurScratch* scratch) {
   const EllipseFrame frame(e);
-  std::vector<Normal>& normals = scratch->normals;
-  normals.clear();
-  scratch->profile.clear();
-  scratch->sum.clear();
-  scratch->sumSq.clear();
+  const Eigen::Vector2d centre(e.x, e.y);
   const double margin = options.maxShift + 4;
+  scratch->normals.clear();
   for (int k = 0; k < options.normals; ++k) {
     const double t = 2 * M_PI * k / options.normals;
     Normal nm;
@@ -219,8 +214,7 @@ double correctForBlur(const cv::Mat& gray, const BlurCorrectionOptions& options,
     const double sa = e.a * std::sin(t), cb = e.b * std::cos(t);
     nm.curvatureRadius = std::pow(sa * sa + cb * cb, 1.5) / (e.a * e.b);
     nm.n = frame.normal(std::cos(t), std::sin(t));
-    const Eigen::Vector2d centre(e.x, e.y);
-    nm.w = (centre + ring->partnerScale * (nm.p - centre) - nm.p).dot(nm.n);
+    nm.w = (centre + partnerScale * (nm.p - centre) - nm.p).dot(nm.n);
     // Inward the profile stops short of the ring's other side (a small ring's is near).
     const double inward = std::min(margin, 0.8 * e.b + std::min(0.0, nm.w)) - std::min(0.0, nm.w);
     if (inward < 2 - std::min(0.0, nm.w)) continue;
@@ -228,35 +222,55 @@ double correctForBlur(const cv::Mat& gray, const BlurCorrectionOptions& options,
     const double last = std::max(0.0, nm.w) + margin;
     const Eigen::Vector2d a = nm.p + nm.first * nm.n, b = nm.p + last * nm.n;
     if (std::min(a.x(), b.x()) < 0 || std::min(a.y(), b.y()) < 0 ||
-        std::max(a.x(), b.x()) > gray.cols - 1.001 || std::max(a.y(), b.y()) > gray.rows - 1.001) {
+        std::max(a.x(), b.x()) > size.width - 1.001 ||
+        std::max(a.y(), b.y()) > size.height - 1.001) {
       continue;
     }
     nm.index = k;
-    nm.begin = static_cast<int>(scratch->profile.size());
     nm.count = static_cast<int>((last - nm.first) / kStep) + 1;
-    for (int j = 0; j < nm.count; ++j) {
-      const Eigen::Vector2d q = nm.p + (nm.first + j * kStep) * nm.n;
-      scratch->profile.push_back(static_cast<float>(bilinear(gray, q.x(), q.y())));
-    }
-    nm.sums = static_cast<int>(scratch->sum.size());
-    double sum = 0, sumSq = 0;
-    for (int j = 0; j <= nm.count; ++j) {
-      scratch->sum.push_back(sum);
-      scratch->sumSq.push_back(sumSq);
-      if (j == nm.count) break;
-      const double v = scratch->profile[nm.begin + j];
-      sum += v;
-      sumSq += v * v;
-    }
-    normals.push_back(nm);
+    scratch->normals.push_back(nm);
   }
+}
+
+// The profile of `nm` and its running sums, once.
+void sampleProfile(const cv::Mat& gray, BlurScratch* scratch, Normal* nm) {
+  if (nm->begin >= 0) return;
+  nm->begin = static_cast<int>(scratch->profile.size());
+  for (int j = 0; j < nm->count; ++j) {
+    const Eigen::Vector2d q = nm->p + (nm->first + j * kStep) * nm->n;
+    scratch->profile.push_back(static_cast<float>(bilinear(gray, q.x(), q.y())));
+  }
+  nm->sums = static_cast<int>(scratch->sum.size());
+  double sum = 0, sumSq = 0;
+  for (int j = 0; j <= nm->count; ++j) {
+    scratch->sum.push_back(sum);
+    scratch->sumSq.push_back(sumSq);
+    if (j == nm->count) break;
+    const double v = scratch->profile[nm->begin + j];
+    sum += v;
+    sumSq += v * v;
+  }
+}
+
+}  // namespace
+
+double correctForBlur(const cv::Mat& gray, const BlurCorrectionOptions& options,
+                      BlurScratch* scratch, DetectedEllipse* ring) {
+  if (ring->partnerScale <= 0 || gray.type() != CV_8UC1) return 0;
+  const Ellipse& e = ring->ellipse;
+  collectNormals(e, ring->partnerScale, gray.size(), options, scratch);
+  std::vector<Normal>& normals = scratch->normals;
   if (normals.size() < static_cast<size_t>(options.normals) / 2) return 0;
+  scratch->profile.clear();
+  scratch->sum.clear();
+  scratch->sumSq.clear();
 
   // A sharp boundary (nearly every frame) costs no fit: the quick blur of its own step or its
   // partner's, whichever is larger, over every fourth normal.
   std::vector<double>& sigmas = scratch->sigmas;
   sigmas.clear();
   for (size_t i = 0; i < normals.size(); i += 4) {
+    sampleProfile(gray, scratch, &normals[i]);
     const float* profile = &scratch->profile[normals[i].begin];
     sigmas.push_back(std::max(quickSigma(profile, normals[i], 0),
                               quickSigma(profile, normals[i], normals[i].w)));
@@ -266,6 +280,7 @@ double correctForBlur(const cv::Mat& gray, const BlurCorrectionOptions& options,
   // On the tuning seeds every ring the model found at 2 px or more had a quick blur of 1.43 or
   // more, and 14 % of their rings reached 0.7 x 2 px.
   if (quick < kQuickShare * options.minSigma) return quick;
+  for (Normal& nm : normals) sampleProfile(gray, scratch, &nm);
 
   // The blur: the median over every eighth normal of the sigma that fits it best (an occluder
   // or a glint spoils a few normals, not the median), on a grid of 0.6 px, then 0.2 px about it.

@@ -38,7 +38,7 @@ struct BlurScratch {
     Eigen::Vector2d p, n;
     double w = 0;
     double first = 0;
-    int begin = 0, count = 0;    // into profile
+    int begin = -1, count = 0;   // into profile (-1 until sampled)
     int index = 0;               // of the options.normals round the ring
     int sums = 0;                // into sum and sumSq (count + 1 of each)
     double curvatureRadius = 0;  // of the ring at p

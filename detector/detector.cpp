@@ -219,7 +219,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   result.ms.total = msSince(start);
 }
 
-bool EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptions,
+void EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptions,
                                        Detection* result) {
   // The first look's thresholds, bright-inside arcs alone: the rims' outlines.
   arcOptions.minLength = options_.arcs.minLength;
@@ -232,7 +232,6 @@ bool EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptio
   keepDistinct(options_.selection, &candidates_, &polygonScratch_);
   const ThinBandOptions& o = options_.thinBand;
   int rims = 0;
-  bool found = false;
   for (const DetectedEllipse& rim : candidates_) {
     if (rims >= o.maxRims) break;
     if (rim.polarity != Polarity::BrightInside || rim.support < o.minRimSupport) continue;
@@ -247,11 +246,9 @@ bool EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptio
     arcs_.points = thinBandScratch_.outer.arcs.points;
     arcs_.arcs = thinBandScratch_.outer.arcs.arcs;
     result->ellipses.push_back(band);
-    found = true;
     break;
   }
   result->ms.validate += msSince(t);
-  return found;
 }
 
 void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOptions,

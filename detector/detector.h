@@ -182,8 +182,9 @@ class EllipseDetector {
   // Share of `e`'s perimeter backed by edges of the polarity opposite `polarity`.
   double otherPolaritySupport(const Ellipse& e, Polarity polarity) const;
   // Ring mode's last look at a frame with no ring: the frame's bright-inside outlines, each
-  // looked inside for a band too thin for the edge map (ThinBandOptions); true when found.
-  bool findThinBandRing(const cv::Mat& image, ArcOptions arcOptions, Detection* result);
+  // looked inside for a band too thin for the edge map (ThinBandOptions); its ring, if any,
+  // into `result`.
+  void findThinBandRing(const cv::Mat& image, ArcOptions arcOptions, Detection* result);
   // Ring mode at a reduced scale, refitted at full resolution (CoarseOptions); false when the
   // frame is small enough for the direct path.
   bool detectCoarse(const cv::Mat& image, Detection* out);
