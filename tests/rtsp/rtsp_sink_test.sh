@@ -30,15 +30,23 @@ start_run() {
   cat "$2.err"
   fail "the run did not say where it serves"
 }
-# A client that logs in and counts the decoded frames until the stream ends.
-watch() {  # watch NAME
+# A client that logs in and counts the decoded frames until the stream ends; RTP over TCP
+# unless a second argument names the lower transport.
+# Frames are counted over UDP: gst-rtsp-server 1.22.0 now and then stalls a TCP-interleaved
+# stream after its first packet (its flow control waits for a 'message-sent' that never
+# comes; seen here about once in 18 runs under load, docs/troubleshooting.md), which would
+# fail the count for a reason outside this project. The stalled and killed clients below
+# stay on TCP, where a client's back-pressure is what they test.
+watch() {  # watch NAME [tcp|udp]
   # env execs the tool: $! is the client itself, for the signals below.
   env ${DOCKRING_GST_TOOL_ENV:-} gst-launch-1.0 rtspsrc location="$url" user-id=operator \
-    user-pw=s3cret protocols=tcp latency=0 ! rtph264depay ! avdec_h264 ! \
+    user-pw=s3cret protocols="${2:-tcp}" latency=0 ! rtph264depay ! avdec_h264 ! \
     fakesink silent=false -v > "$1.log" 2>&1 &
   pids+=("$!")
 }
 frames_seen() { grep -c 'fakesink0:sink) (' "$1.log"; }
+# What a client said besides its frames (its RTSP steps, errors): for a failure's message.
+client_story() { grep -v 'fakesink0' "$1.log" | grep -E 'Progress|ERROR|WARN|error' | tail -8; }
 summary_field() {  # summary_field RUN WORDS: the number before WORDS on the run's rtsp output line
   grep '^output: rtsp://' "$1.out" | grep -o "[0-9]* $2" | grep -o '^[0-9]*'
 }
@@ -51,9 +59,9 @@ echo "$out" | grep -q 401 || fail "no login: $out"
 out=$(timeout 10 ffprobe -v error -rtsp_transport tcp "rtsp://operator:wrong@${url#rtsp://}" 2>&1) &&
   fail "a wrong password was let in"
 echo "$out" | grep -q 401 || fail "wrong password: $out"
-watch a
+watch a udp
 sleep 1
-watch b
+watch b udp  # one TCP client stalled would stall the shared stream for both
 b_pid=$!
 sleep 2
 kill -9 "$b_pid"
@@ -63,7 +71,8 @@ lines=$(wc -l < one.jsonl)
 [ "$lines" = 240 ] || fail "$lines detections lines, not 240, with a client killed"
 sent=$(summary_field one "frames sent")
 seen=$(frames_seen a)
-[ -n "$sent" ] && [ "$sent" -gt 100 ] || fail "frames sent: '$sent' ($(cat one.out))"
+[ -n "$sent" ] && [ "$sent" -gt 100 ] ||
+  fail "frames sent: '$sent' ($(cat one.out)); client a: $(client_story a)"
 [ $((seen * 100)) -ge $((sent * 95)) ] && [ $((seen * 100)) -le $((sent * 105)) ] ||
   fail "the client saw $seen frames of $sent sent"
 clients=$(summary_field one clients)
