@@ -34,7 +34,7 @@ start_run() {
 # unless a second argument names the lower transport.
 # Frames are counted over UDP: gst-rtsp-server 1.22.0 now and then stalls a TCP-interleaved
 # stream after its first packet (its flow control waits for a 'message-sent' that never
-# comes; seen here about once in 18 runs under load, docs/troubleshooting.md), which would
+# comes; here 3 in 53 runs under load, docs/gstreamer.md), which would
 # fail the count for a reason outside this project. The stalled and killed clients below
 # stay on TCP, where a client's back-pressure is what they test.
 watch() {  # watch NAME [tcp|udp]
@@ -61,7 +61,7 @@ out=$(timeout 10 ffprobe -v error -rtsp_transport tcp "rtsp://operator:wrong@${u
 echo "$out" | grep -q 401 || fail "wrong password: $out"
 watch a udp
 sleep 1
-watch b udp  # one TCP client stalled would stall the shared stream for both
+watch b udp  # on TCP, its stall could hold up the one stream both clients share
 b_pid=$!
 sleep 2
 kill -9 "$b_pid"
