@@ -31,12 +31,11 @@ start_run() {
   fail "the run did not say where it serves"
 }
 # A client that logs in and counts the decoded frames until the stream ends; RTP over TCP
-# unless a second argument names the lower transport.
-# Frames are counted over UDP: gst-rtsp-server 1.22.0 now and then stalls a TCP-interleaved
-# stream after its first packet (its flow control waits for a 'message-sent' that never
-# comes; here 3 in 53 runs under load, docs/gstreamer.md), which would
-# fail the count for a reason outside this project. The stalled and killed clients below
-# stay on TCP, where a client's back-pressure is what they test.
+# unless a second argument names the lower transport. Frames are counted over UDP:
+# gst-rtsp-server 1.22.0 now and then stalls an RTP-over-TCP client after its first packet
+# (here 3 in 53 runs under load, docs/gstreamer.md), which would fail the count for a reason
+# outside this project. The stalled and killed clients below stay on TCP, where a client's
+# back-pressure is what they test.
 watch() {  # watch NAME [tcp|udp]
   # env execs the tool: $! is the client itself, for the signals below.
   env ${DOCKRING_GST_TOOL_ENV:-} gst-launch-1.0 rtspsrc location="$url" user-id=operator \
@@ -74,7 +73,7 @@ seen=$(frames_seen a)
 [ -n "$sent" ] && [ "$sent" -gt 100 ] ||
   fail "frames sent: '$sent' ($(cat one.out)); client a: $(client_story a)"
 [ $((seen * 100)) -ge $((sent * 95)) ] && [ $((seen * 100)) -le $((sent * 105)) ] ||
-  fail "the client saw $seen frames of $sent sent"
+  fail "the client saw $seen frames of $sent sent; client a: $(client_story a)"
 clients=$(summary_field one clients)
 [ "$clients" -ge 2 ] || fail "clients counted: '$clients'"
 
