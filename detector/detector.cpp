@@ -160,7 +160,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
     validation_.supportCosine = options_.all.supportCosine;
     grouping_.maxTriplets = options_.all.maxTriplets;
   }
-  search(image, edgeOptions, arcOptions, &result.ms);
+  search(image, edgeOptions, arcOptions, &result.ms, EdgePass::Detect);
   select(&result);
 
   const SecondLookOptions& look = options_.secondLook;
@@ -189,7 +189,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
       grouping_.maxPairFits = int(look.groupingShare * grouping_.maxPairFits);
       candidates_.clear();
       result.ellipses.clear();
-      search(image, faint, arcOptions, &result.ms, /*sameDerivatives=*/true);
+      search(image, faint, arcOptions, &result.ms, EdgePass::Rethreshold);
       select(&result);
       for (auto& e : result.ellipses) e.secondLook = true;
       if (look.requirePartner && !result.ellipses.empty() && result.ellipses[0].partnerScale <= 0 &&
@@ -227,7 +227,7 @@ void EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptio
   arcOptions.keepDarkInside = false;
   grouping_ = options_.grouping;
   candidates_.clear();
-  search(image, options_.edges, arcOptions, &result->ms, /*sameDerivatives=*/true);
+  search(image, options_.edges, arcOptions, &result->ms, EdgePass::FirstLook);
   const auto t = Clock::now();
   keepDistinct(options_.selection, &candidates_, &polygonScratch_);
   const ThinBandOptions& o = options_.thinBand;
@@ -252,12 +252,23 @@ void EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptio
 }
 
 void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOptions,
-                             const ArcOptions& arcOptions, StageTimes* ms, bool sameDerivatives) {
+                             const ArcOptions& arcOptions, StageTimes* ms, EdgePass pass) {
   auto t = Clock::now();
-  if (sameDerivatives) {
-    rethresholdEdges(edgeOptions.cannyLow, edgeOptions.cannyHigh, &edges_);
-  } else {
-    detectEdges(image, edgeOptions, &edges_);
+  switch (pass) {
+    case EdgePass::Detect:
+      detectEdges(image, edgeOptions, &edges_);
+      firstLookEdgesSaved_ = false;
+      break;
+    case EdgePass::Rethreshold:
+      if (!firstLookEdgesSaved_) edges_.edges.copyTo(firstLookEdges_);
+      firstLookEdgesSaved_ = true;
+      rethresholdEdges(edgeOptions.cannyLow, edgeOptions.cannyHigh, &edges_);
+      break;
+    case EdgePass::FirstLook:
+      // copyTo writes into the view, which has the saved map's size and type.
+      if (firstLookEdgesSaved_) firstLookEdges_.copyTo(edges_.edges);
+      firstLookEdgesSaved_ = false;
+      break;
   }
   ms->edges += msSince(t);
 

@@ -166,10 +166,15 @@ class EllipseDetector {
   const DetectorOptions& options() const { return options_; }
 
  private:
-  // Edges, arcs, grouping and candidates of one look at the frame; with `sameDerivatives` the
-  // edges are the last look's derivatives thresholded anew (the blur is the same).
+  // Where a look's edge map comes from.
+  enum class EdgePass {
+    Detect,       // the frame's blur, derivatives and Canny
+    Rethreshold,  // the last look's derivatives thresholded anew (the blur is the same)
+    FirstLook,    // the first look's map again, restored if a later look replaced it
+  };
+  // Edges, arcs, grouping and candidates of one look at the frame.
   void search(const cv::Mat& image, const EdgeOptions& edges, const ArcOptions& arcs,
-              StageTimes* ms, bool sameDerivatives = false);
+              StageTimes* ms, EdgePass pass);
   // The ring or all ellipses of the distinct candidates into `result`.
   void select(Detection* result);
   // The support tests of a fitted group into `c`; true when it is supported: along the whole
@@ -199,6 +204,10 @@ class EllipseDetector {
   ValidationOptions validation_;        // of the detect() in progress (all mode: its own cosine)
   DetectMode mode_ = DetectMode::Ring;  // of the detect() in progress
   EdgeMap edges_;
+  // The first look's edge map while a second look's is in edges_, for the thin-band look (same
+  // thresholds, so no suppression pass again).
+  cv::Mat firstLookEdges_;
+  bool firstLookEdgesSaved_ = false;
   ArcSet arcs_;
   GroupingScratch groupingScratch_;
   std::vector<ArcTriplet> triplets_;

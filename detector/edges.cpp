@@ -419,19 +419,17 @@ void rethresholdEdges(double cannyLow, double cannyHigh, EdgeMap* edges) {
 }
 
 double medianGradientMagnitude(const EdgeMap& edges, std::vector<int>* scratch) {
+  // The median of the squared magnitudes detectEdges kept, its root taken once: the truncated
+  // root is monotonic, so this is the median of the truncated magnitudes.
   scratch->clear();
   for (int y = 0; y < edges.dx.rows; y += 4) {
-    const short* dx = edges.dx.ptr<short>(y);
-    const short* dy = edges.dy.ptr<short>(y);
-    for (int x = 0; x < edges.dx.cols; x += 4) {
-      scratch->push_back(
-          static_cast<int>(std::sqrt(double(dx[x]) * dx[x] + double(dy[x]) * dy[x])));
-    }
+    const int* m = edges.magnitude.ptr<int>(y + 1) + 1;
+    for (int x = 0; x < edges.dx.cols; x += 4) scratch->push_back(m[x]);
   }
   if (scratch->empty()) return 0.0;
   auto mid = scratch->begin() + scratch->size() / 2;
   std::nth_element(scratch->begin(), mid, scratch->end());
-  return *mid;
+  return static_cast<int>(std::sqrt(static_cast<double>(*mid)));
 }
 
 }  // namespace dockring

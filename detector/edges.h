@@ -67,8 +67,9 @@ void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out)
 // other thresholds: a second look at the same frame without its blur and Sobel passes.
 void rethresholdEdges(double cannyLow, double cannyHigh, EdgeMap* edges);
 
-// The median L2 gradient magnitude of `edges`' derivatives over every 4th pixel of every 4th
-// row: on most frames flat surfaces dominate, so it measures noise and fine texture.
+// The median L2 gradient magnitude (truncated to an integer) of `edges`' derivatives over every
+// 4th pixel of every 4th row, from the squared magnitude detectEdges left: on most frames flat
+// surfaces dominate, so it measures noise and fine texture.
 // `scratch` is reused between calls.
 double medianGradientMagnitude(const EdgeMap& edges, std::vector<int>* scratch);
 

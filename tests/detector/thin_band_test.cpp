@@ -68,6 +68,32 @@ TEST_CASE("a thin dark band between a bright disk and rim: its outer edge is the
   CHECK(without.detect(image, DetectMode::Ring).ellipses.empty());
 }
 
+TEST_CASE("the thin-band look sees the first look's edges, not the second look's", "[band]") {
+  const cv::Mat image = thinBandImage(360);
+  dockring::EllipseDetector detector;
+  const auto d = detector.detect(image, DetectMode::Ring);
+  REQUIRE(d.ellipses.size() == 1);
+  // The second look ran at lower thresholds between them; its map was put back, not recomputed.
+  dockring::EdgeMap firstLook;
+  dockring::detectEdges(image, detector.options().edges, &firstLook);
+  CHECK(cv::countNonZero(detector.edges().edges != firstLook.edges) == 0);
+  dockring::EdgeMap faint;
+  dockring::detectEdges(image, detector.options().edges, &faint);
+  dockring::rethresholdEdges(detector.options().secondLook.cannyLow,
+                             detector.options().secondLook.cannyHigh, &faint);
+  CHECK(cv::countNonZero(faint.edges != firstLook.edges) > 0);
+
+  // The same ring as without the second look in between.
+  dockring::DetectorOptions noSecond;
+  noSecond.secondLook.enabled = false;
+  dockring::EllipseDetector without(noSecond);
+  const auto w = without.detect(image, DetectMode::Ring);
+  REQUIRE(w.ellipses.size() == 1);
+  CHECK(w.ellipses[0].ellipse.x == d.ellipses[0].ellipse.x);
+  CHECK(w.ellipses[0].ellipse.a == d.ellipses[0].ellipse.a);
+  CHECK(w.ellipses[0].ellipse.b == d.ellipses[0].ellipse.b);
+}
+
 TEST_CASE("a bright disk with no band, or a band that does not go all round: not the ring",
           "[band]") {
   dockring::EllipseDetector detector;
