@@ -9,6 +9,7 @@
 
 #include "detector/ellipse_fit.h"
 #include "detector/ellipse_geometry.h"
+#include "detector/luma_sampler.h"
 
 namespace dockring {
 
@@ -53,14 +54,6 @@ const NormalCdf& normalCdf() {
 }
 
 using Normal = BlurScratch::Normal;
-
-double bilinear(const cv::Mat& gray, double x, double y) {
-  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-  const double fx = x - x0, fy = y - y0;
-  const uchar* r0 = gray.ptr<uchar>(y0) + x0;
-  const uchar* r1 = gray.ptr<uchar>(y0 + 1) + x0;
-  return (1 - fy) * ((1 - fx) * r0[0] + fx * r0[1]) + fy * ((1 - fx) * r1[0] + fx * r1[1]);
-}
 
 // A profile with its running sums, so that the flat runs far from both steps cost nothing.
 struct ProfileView {
@@ -235,10 +228,11 @@ void collectNormals(const Ellipse& e, double partnerScale, cv::Size size,
 // The profile of `nm` and its running sums, once.
 void sampleProfile(const cv::Mat& gray, BlurScratch* scratch, Normal* nm) {
   if (nm->begin >= 0) return;
+  const LumaSampler luma(gray);
   nm->begin = static_cast<int>(scratch->profile.size());
   for (int j = 0; j < nm->count; ++j) {
     const Eigen::Vector2d q = nm->p + (nm->first + j * kStep) * nm->n;
-    scratch->profile.push_back(static_cast<float>(bilinear(gray, q.x(), q.y())));
+    scratch->profile.push_back(luma.at(q.x(), q.y()));
   }
   nm->sums = static_cast<int>(scratch->sum.size());
   double sum = 0, sumSq = 0;

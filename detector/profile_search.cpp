@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "detector/luma_sampler.h"
+
 namespace dockring {
 
 std::string ProfileSearchOptions::Check() const {
@@ -16,32 +18,6 @@ std::string ProfileSearchOptions::Check() const {
 }
 
 namespace {
-
-// Bilinear luminance of an 8-bit gray, BGR or BGRA image; the caller keeps (x, y) at least one
-// pixel inside the last row and column.
-class LumaSampler {
- public:
-  explicit LumaSampler(const cv::Mat& image) : image_(image), channels_(image.channels()) {}
-
-  float at(double x, double y) const {
-    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-    const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
-    const uchar* r0 = image_.ptr<uchar>(y0) + x0 * channels_;
-    const uchar* r1 = image_.ptr<uchar>(y0 + 1) + x0 * channels_;
-    const float top = (1 - fx) * luma(r0) + fx * luma(r0 + channels_);
-    const float bottom = (1 - fx) * luma(r1) + fx * luma(r1 + channels_);
-    return (1 - fy) * top + fy * bottom;
-  }
-
- private:
-  float luma(const uchar* p) const {
-    if (channels_ == 1) return p[0];
-    return 0.114f * p[0] + 0.587f * p[1] + 0.299f * p[2];  // BGR, as cv::cvtColor weighs them
-  }
-
-  const cv::Mat& image_;
-  int channels_;
-};
 
 constexpr int kMaxSamples = 512;
 // Reach of the first search at most, pixels: a prediction further off is better left to detection.
