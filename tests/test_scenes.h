@@ -24,6 +24,17 @@ inline void fillEllipse(cv::Mat& img, const Ellipse& e, double inside) {
               kShift);
 }
 
+// The box of `e` scaled by `scale` about its centre, in an image drawn `supersample` times larger
+// (pixel centres kept in place) to be reduced by cv::INTER_AREA: cv::ellipse's filled shape.
+inline cv::RotatedRect supersampledBox(const Ellipse& e, double scale, int supersample) {
+  const double f = supersample;
+  return {
+      cv::Point2f(static_cast<float>((e.x + 0.5) * f - 0.5),
+                  static_cast<float>((e.y + 0.5) * f - 0.5)),
+      cv::Size2f(static_cast<float>(2 * scale * e.a * f), static_cast<float>(2 * scale * e.b * f)),
+      static_cast<float>(e.angleRad * 180 / M_PI)};
+}
+
 // A gray image of one ellipse: `inside` grey within, `outside` around it.
 inline cv::Mat ellipseImage(cv::Size size, const Ellipse& e, double inside, double outside) {
   cv::Mat img(size, CV_8UC1, cv::Scalar::all(outside));

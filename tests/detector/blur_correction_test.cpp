@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "detector/detector.h"
+#include "tests/test_scenes.h"
 
 namespace {
 
@@ -14,21 +15,14 @@ using dockring::Ellipse;
 // The hatch's edge, tilted so that the face (out to 1.3x) is 4.2 px wide along the minor axis.
 const Ellipse kHatchEdge{200.4, 150.7, 28.0, 14.0, 1.6};
 
-cv::RotatedRect boxOf(const Ellipse& e, double scale, int supersample) {
-  const auto f = static_cast<float>(supersample);
-  return {
-      cv::Point2f(static_cast<float>((e.x + 0.5) * f - 0.5),
-                  static_cast<float>((e.y + 0.5) * f - 0.5)),
-      cv::Size2f(static_cast<float>(2 * scale * e.a) * f, static_cast<float>(2 * scale * e.b) * f),
-      static_cast<float>(e.angleRad * 180 / M_PI)};
-}
-
 // Hatch 120 inside a face of 235 on a body of 60, blurred by a Gaussian of `sigma` px.
 cv::Mat ringImage(double sigma) {
   const int supersample = 4;
   cv::Mat big(300 * supersample, 400 * supersample, CV_8UC1, cv::Scalar(60));
-  cv::ellipse(big, boxOf(kHatchEdge, 1.3, supersample), cv::Scalar(235), cv::FILLED);
-  cv::ellipse(big, boxOf(kHatchEdge, 1.0, supersample), cv::Scalar(120), cv::FILLED);
+  cv::ellipse(big, dockring::test::supersampledBox(kHatchEdge, 1.3, supersample), cv::Scalar(235),
+              cv::FILLED);
+  cv::ellipse(big, dockring::test::supersampledBox(kHatchEdge, 1.0, supersample), cv::Scalar(120),
+              cv::FILLED);
   cv::Mat image;
   cv::resize(big, image, cv::Size(400, 300), 0, 0, cv::INTER_AREA);
   if (sigma > 0) cv::GaussianBlur(image, image, cv::Size(0, 0), sigma);

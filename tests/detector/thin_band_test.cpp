@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "detector/detector.h"
+#include "tests/test_scenes.h"
 
 namespace {
 
@@ -14,30 +15,20 @@ using dockring::Ellipse;
 // The band's outer edge, the truth of the band look (semi-axes 13 x 11 px).
 const Ellipse kBandOuter{160.3, 120.6, 13.0, 11.0, 0.5};
 
-cv::RotatedRect boxOf(const Ellipse& e, double scale) {
-  return {cv::Point2f(static_cast<float>(e.x), static_cast<float>(e.y)),
-          cv::Size2f(static_cast<float>(2 * scale * e.a), static_cast<float>(2 * scale * e.b)),
-          static_cast<float>(e.angleRad * 180 / M_PI)};
-}
-
 // A bright rim (1.2x the band) on a darker body, the dark band over `sweepDegrees` of its
 // perimeter (a full ring at 360, a C at less, none at 0) and the bright disk inside (0.8x).
 cv::Mat thinBandImage(double sweepDegrees) {
   const int supersample = 4;
   cv::Mat big(240 * supersample, 320 * supersample, CV_8UC1, cv::Scalar(90));
-  Ellipse e = kBandOuter;
-  e.x = (e.x + 0.5) * supersample - 0.5;
-  e.y = (e.y + 0.5) * supersample - 0.5;
-  e.a *= supersample;
-  e.b *= supersample;
-  cv::ellipse(big, boxOf(e, 1.2), cv::Scalar(200), cv::FILLED);
+  using dockring::test::supersampledBox;
+  cv::ellipse(big, supersampledBox(kBandOuter, 1.2, supersample), cv::Scalar(200), cv::FILLED);
   if (sweepDegrees > 0) {
-    const cv::RotatedRect band = boxOf(e, 1.0);
+    const cv::RotatedRect band = supersampledBox(kBandOuter, 1.0, supersample);
     cv::ellipse(big, band.center,
                 cv::Size(cvRound(band.size.width / 2), cvRound(band.size.height / 2)), band.angle,
                 0, sweepDegrees, cv::Scalar(150), cv::FILLED);
   }
-  cv::ellipse(big, boxOf(e, 0.8), cv::Scalar(200), cv::FILLED);
+  cv::ellipse(big, supersampledBox(kBandOuter, 0.8, supersample), cv::Scalar(200), cv::FILLED);
   cv::Mat image;
   cv::resize(big, image, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
   cv::Mat noise(image.size(), CV_16SC1);
