@@ -179,6 +179,8 @@ bool RenderSession::present(const FrameResult& r) {
       error_ = sinks_[i]->describe() + ": " + sinks_[i]->error();
       return false;
     }
+    const std::string notice = sinks_[i]->takeNotice();
+    if (!notice.empty()) std::fprintf(stderr, "%s\n", notice.c_str());
   }
   if (recording_ && !recording_->write(annotated_)) {
     error_ = recording_->describe() + ": " + recording_->error();

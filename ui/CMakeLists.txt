@@ -5,6 +5,7 @@ add_library(dockring_ui
   video_file_sink.cpp
   overlay.cpp
   png_sink.cpp
+  stall_watch.cpp
   window_input.cpp
 )
 target_include_directories(dockring_ui PUBLIC ${PROJECT_SOURCE_DIR})

@@ -23,6 +23,10 @@ class FrameSink {
   // What the sink writes to, for messages ("mp4:out.mp4").
   virtual std::string describe() const = 0;
 
+  // A line about the output's state that the operator should see now (a stream that stopped
+  // taking frames), once; "" when there is none.
+  virtual std::string takeNotice() { return ""; }
+
   const std::string& error() const { return error_; }
 
  protected:

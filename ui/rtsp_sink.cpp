@@ -21,6 +21,12 @@ namespace {
 // own pace, few enough that a stalled client costs no more than this.
 constexpr int kQueuedFrames = 3;
 
+// The watch's latest line, kept until takeNotice (a stall's end replaces its start if both come
+// between two calls).
+void noteStall(const std::string& line, std::string* notice) {
+  if (!line.empty()) *notice = line;
+}
+
 bool fail(std::string* error, const std::string& why) {
   *error = why;
   return false;
@@ -284,6 +290,7 @@ bool RtspSink::write(const cv::Mat& frame) {
   const size_t bytes = frame.total() * frame.elemSize();
   if (gst_app_src_get_current_level_bytes(appsrc) + bytes > kQueuedFrames * bytes) {
     ++s.counts.droppedSlow;
+    noteStall(stall_.frame(false, StallWatch::Clock::now()), &notice_);
     return true;
   }
   if (frame.size() != s.capsSize) {
@@ -305,10 +312,18 @@ bool RtspSink::write(const cv::Mat& frame) {
   }
   if (gst_app_src_push_buffer(appsrc, buffer) == GST_FLOW_OK) {
     ++s.counts.sent;
+    noteStall(stall_.frame(true, StallWatch::Clock::now()), &notice_);
   } else {
     ++s.counts.droppedSlow;  // the stream is going down: the client left
   }
   return true;
+}
+
+std::string RtspSink::takeNotice() {
+  if (notice_.empty()) return "";
+  std::string notice = url_ + ": " + notice_;
+  notice_.clear();
+  return notice;
 }
 
 bool RtspSink::close() {

@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "ui/frame_sink.h"
+#include "ui/stall_watch.h"
 
 namespace dockring {
 
@@ -46,6 +47,9 @@ class RtspSink : public FrameSink {
   bool write(const cv::Mat& frame) override;
   bool close() override;
   std::string describe() const override { return url_; }
+  // "URL: no frame taken for 2.0 s: ..." when the stream has been full that long, and a line
+  // when it takes frames again.
+  std::string takeNotice() override;
 
   struct Counts {
     int64_t sent = 0;         // frames handed to a client's stream
@@ -67,6 +71,8 @@ class RtspSink : public FrameSink {
   Counts closedCounts_;  // what the server counted, kept when it is gone
   std::string url_;
   bool closed_ = false;
+  StallWatch stall_;
+  std::string notice_;  // for takeNotice
 };
 
 }  // namespace dockring

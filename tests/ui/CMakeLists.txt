@@ -3,6 +3,7 @@ set(UI_TESTS
   video_file_sink_test.cpp
   overlay_test.cpp
   png_sink_test.cpp
+  stall_watch_test.cpp
   window_input_test.cpp
 )
 if(DOCKRING_WINDOW_FOUND)
