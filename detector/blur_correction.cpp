@@ -133,7 +133,24 @@ double bestSteps(const ProfileView& profile, const Normal& nm, double sigma, dou
     const double toward = nm.w > 0 ? e2 - nm.w : nm.w - e2;  // < 0: toward the boundary's step
     return toward <= maxShift / 2 && (e2 - e1) * nm.w > 0.5;
   };
-  double best = stepFitResidual(profile, fit->e1, fit->e2, sigma, middle);
+  // The residuals this descent has computed: after a move, up to five of the eight places
+  // about the new centre were about the last one, and the finer steps revisit coarser places.
+  struct Seen {
+    double e1, e2, residual;
+  };
+  std::array<Seen, 64> seen;
+  int seenCount = 0, seenNext = 0;
+  auto residualAt = [&](double e1, double e2) {
+    for (int i = 0; i < seenCount; ++i) {
+      if (seen[i].e1 == e1 && seen[i].e2 == e2) return seen[i].residual;
+    }
+    const double r = stepFitResidual(profile, e1, e2, sigma, middle);
+    seen[seenNext] = {e1, e2, r};
+    seenNext = (seenNext + 1) % static_cast<int>(seen.size());
+    seenCount = std::min(seenCount + 1, static_cast<int>(seen.size()));
+    return r;
+  };
+  double best = residualAt(fit->e1, fit->e2);
   for (double step = 1.0; step >= finest - 1e-9; step /= 2) {
     bool moved = true;
     while (moved) {
@@ -143,7 +160,7 @@ double bestSteps(const ProfileView& profile, const Normal& nm, double sigma, dou
                                              {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
         const double e1 = fit->e1 + kMoves[k][0] * step, e2 = fit->e2 + kMoves[k][1] * step;
         if (!allowed(e1, e2)) continue;
-        const double r = stepFitResidual(profile, e1, e2, sigma, middle);
+        const double r = residualAt(e1, e2);
         if (r < best) {
           best = r;
           fit->e1 = e1;
