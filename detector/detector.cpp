@@ -260,7 +260,11 @@ void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOption
       firstLookEdgesSaved_ = false;
       break;
     case EdgePass::Rethreshold:
-      if (!firstLookEdgesSaved_) edges_.edges.copyTo(firstLookEdges_);
+      if (!firstLookEdgesSaved_) {
+        // Into storage that only grows: a tracker's windows change size from frame to frame.
+        viewInto(&firstLookStorage_, edges_.edges.size(), CV_8UC1, &firstLookEdges_);
+        edges_.edges.copyTo(firstLookEdges_);
+      }
       firstLookEdgesSaved_ = true;
       rethresholdEdges(edgeOptions.cannyLow, edgeOptions.cannyHigh, &edges_);
       break;

@@ -206,7 +206,8 @@ class EllipseDetector {
   EdgeMap edges_;
   // The first look's edge map while a second look's is in edges_, for the thin-band look (same
   // thresholds, so no suppression pass again).
-  cv::Mat firstLookEdges_;
+  cv::Mat firstLookEdges_;  // a view into firstLookStorage_, which only grows
+  cv::Mat firstLookStorage_;
   bool firstLookEdgesSaved_ = false;
   ArcSet arcs_;
   GroupingScratch groupingScratch_;
