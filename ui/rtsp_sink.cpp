@@ -284,6 +284,7 @@ bool RtspSink::write(const cv::Mat& frame) {
   std::lock_guard<std::mutex> lock(s.mutex);
   if (s.appsrc == nullptr || s.connected.empty()) {
     ++s.counts.noClient;
+    stall_ = StallWatch();  // a stall ends unsaid when its client leaves
     return true;
   }
   GstAppSrc* appsrc = GST_APP_SRC(s.appsrc);
