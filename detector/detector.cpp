@@ -260,12 +260,13 @@ void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOption
       firstLookEdgesSaved_ = false;
       break;
     case EdgePass::Rethreshold:
-      if (!firstLookEdgesSaved_) {
+      // Saved only for the thin-band look, the one look that needs the first look's map again.
+      if (!firstLookEdgesSaved_ && options_.thinBand.enabled) {
         // Into storage that only grows: a tracker's windows change size from frame to frame.
         viewInto(&firstLookStorage_, edges_.edges.size(), CV_8UC1, &firstLookEdges_);
         edges_.edges.copyTo(firstLookEdges_);
+        firstLookEdgesSaved_ = true;
       }
-      firstLookEdgesSaved_ = true;
       rethresholdEdges(edgeOptions.cannyLow, edgeOptions.cannyHigh, &edges_);
       break;
     case EdgePass::FirstLook:
