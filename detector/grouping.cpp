@@ -180,8 +180,8 @@ namespace {
 
 void collectPairs(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch* s) {
   int budget = o.maxPairs;
+  for (auto& list : s->candidates) list.clear();
   for (int q = 0; q < 4; ++q) {
-    s->pairs[q].clear();
     for (int i : s->byQuadrant[q]) {
       for (int j : s->byQuadrant[(q + 1) % 4]) {
         if (budget <= 0) return;
@@ -189,14 +189,21 @@ void collectPairs(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch*
         if (a.polarity != b.polarity) continue;
         if (!positionConstraint(a, b, o.positionTolerance)) continue;
         if (!tangentConstraint(a, b, o.tangentTolerance, o.tangentSlope)) continue;
-        ArcPair pair{i, j, {}};
         --budget;
-        if (pairCentre(arcs, a, b, o.chordSamples, &s->midpoints, &pair.centre)) {
-          s->pairs[q].push_back(pair);
-        }
+        s->candidates[q].push_back({i, j, Eigen::Vector2d::Zero(), ArcPair::Centre::Unknown});
       }
     }
   }
+}
+
+// Finds `pair`'s centre on first call; true when it has one.
+bool hasCentre(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch* s, ArcPair* pair) {
+  if (pair->centreState == ArcPair::Centre::Unknown) {
+    const bool found = pairCentre(arcs, arcs.arcs[pair->first], arcs.arcs[pair->second],
+                                  o.chordSamples, &s->midpoints, &pair->centre);
+    pair->centreState = found ? ArcPair::Centre::Found : ArcPair::Centre::None;
+  }
+  return pair->centreState == ArcPair::Centre::Found;
 }
 
 double halfExtent(const ArcSet& arcs, const int (&ids)[3]) {
@@ -209,6 +216,50 @@ double halfExtent(const ArcSet& arcs, const int (&ids)[3]) {
     maxY = std::max(maxY, arcs.arcs[id].maxY);
   }
   return 0.5 * std::max(maxX - minX, maxY - minY);
+}
+
+// The triplets of the candidate pairs, at most options.maxTriplets.
+void joinPairs(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch* s,
+               std::vector<ArcTriplet>* triplets) {
+  // A triplet (q, q+1, q+2) joins a pair of quarter q and one of quarter q+1 on their shared
+  // arc. Pairs indexed by their first arc, so the partners of a shared arc form one run.
+  for (int q = 0; q < 4; ++q) {
+    const std::vector<ArcPair>& list = s->candidates[q];
+    std::vector<int>& order = s->byFirst[q];
+    order.resize(list.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+    // By first arc, then in the order the pairs were made (the second arc's rank).
+    const std::vector<int>& rank = s->rank;
+    std::sort(order.begin(), order.end(), [&](int x, int y) {
+      const ArcPair &px = list[x], &py = list[y];
+      return px.first != py.first ? px.first < py.first : rank[px.second] < rank[py.second];
+    });
+  }
+  for (int q = 0; q < 4; ++q) {
+    std::vector<ArcPair>& next = s->candidates[(q + 1) % 4];
+    const std::vector<int>& order = s->byFirst[(q + 1) % 4];
+    for (ArcPair& p1 : s->candidates[q]) {
+      const auto begin = std::lower_bound(order.begin(), order.end(), p1.second,
+                                          [&](int k, int arc) { return next[k].first < arc; });
+      const auto end = std::upper_bound(begin, order.end(), p1.second,
+                                        [&](int arc, int k) { return arc < next[k].first; });
+      if (begin == end || !hasCentre(arcs, o, s, &p1)) continue;
+      for (auto it = begin; it != end; ++it) {
+        ArcPair& p2 = next[*it];
+        if (!hasCentre(arcs, o, s, &p2)) continue;
+        ArcTriplet t;
+        t.arcs[0] = p1.first;
+        t.arcs[1] = p1.second;
+        t.arcs[2] = p2.second;
+        const double tol =
+            std::max(o.centreTolerance, o.centreToleranceRelative * halfExtent(arcs, t.arcs));
+        if ((p1.centre - p2.centre).norm() > tol) continue;
+        t.centre = 0.5 * (p1.centre + p2.centre);
+        triplets->push_back(t);
+        if (static_cast<int>(triplets->size()) >= o.maxTriplets) return;
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -232,36 +283,16 @@ void findTriplets(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch*
     for (int k = 0; k < static_cast<int>(list.size()); ++k) s->rank[list[k]] = k;
   }
   collectPairs(arcs, o, s);
-  // A triplet (q, q+1, q+2) joins a pair of pairs[q] and one of pairs[q+1] on their shared arc.
-  // Pairs sorted by their first arc, so the partners of a shared arc form one run.
-  for (auto& list : s->sorted) list.clear();
+  joinPairs(arcs, o, s, triplets);
+  // The pairs fitted on their own: the first maxPairFits with a centre.
+  int budget = o.maxPairFits;
   for (int q = 0; q < 4; ++q) {
-    s->sorted[q] = s->pairs[q];
-    // By first arc, then in the order the pairs were made (the second arc's rank).
-    const std::vector<int>& rank = s->rank;
-    std::sort(s->sorted[q].begin(), s->sorted[q].end(), [&](const ArcPair& x, const ArcPair& y) {
-      return x.first != y.first ? x.first < y.first : rank[x.second] < rank[y.second];
-    });
-  }
-  for (int q = 0; q < 4; ++q) {
-    const std::vector<ArcPair>& next = s->sorted[(q + 1) % 4];
-    for (const ArcPair& p1 : s->pairs[q]) {
-      auto run =
-          std::equal_range(next.begin(), next.end(), ArcPair{p1.second, -1, {}},
-                           [](const ArcPair& x, const ArcPair& y) { return x.first < y.first; });
-      for (auto it = run.first; it != run.second; ++it) {
-        const ArcPair& p2 = *it;
-        ArcTriplet t;
-        t.arcs[0] = p1.first;
-        t.arcs[1] = p1.second;
-        t.arcs[2] = p2.second;
-        const double tol =
-            std::max(o.centreTolerance, o.centreToleranceRelative * halfExtent(arcs, t.arcs));
-        if ((p1.centre - p2.centre).norm() > tol) continue;
-        t.centre = 0.5 * (p1.centre + p2.centre);
-        triplets->push_back(t);
-        if (static_cast<int>(triplets->size()) >= o.maxTriplets) return;
-      }
+    s->pairs[q].clear();
+    for (ArcPair& pair : s->candidates[q]) {
+      if (budget <= 0) break;
+      if (!hasCentre(arcs, o, s, &pair)) continue;
+      s->pairs[q].push_back(pair);
+      --budget;
     }
   }
 }

@@ -37,9 +37,14 @@ struct GroupingOptions {
 
 // A pair of arcs of quarters (q, q+1) that passed eqs. 4-6, with its estimated centre.
 struct ArcPair {
+  // Whether `centre` holds the pair's centre. It is found when first needed: most pairs of a
+  // cluttered frame join no triplet and come after the two-arc fits' bound.
+  enum class Centre : signed char { Unknown, Found, None };
+
   int first = -1;   // arc of quarter q
   int second = -1;  // arc of quarter q+1
   Eigen::Vector2d centre;
+  Centre centreState = Centre::Unknown;
 };
 
 // Three arcs of quarters (q, q+1, q+2) whose two pair centres agree.
@@ -68,8 +73,12 @@ bool pairCentre(const ArcSet& arcs, const Arc& first, const Arc& second, int sam
 // Scratch buffers of findTriplets, reused between frames.
 struct GroupingScratch {
   std::vector<int> byQuadrant[4];
-  std::vector<ArcPair> pairs[4];   // pairs[q]: first of quarter q, longest arcs first
-  std::vector<ArcPair> sorted[4];  // the same, ordered by first arc
+  // candidates[q]: the pairs whose first arc is of quarter q, longest arcs first.
+  std::vector<ArcPair> candidates[4];
+  std::vector<int> byFirst[4];  // indices into candidates[q], ordered by first arc
+  // The pairs with a centre, in the order of candidates[0], ..., candidates[3], at most
+  // options.maxPairFits of them in all: those fitted on their own.
+  std::vector<ArcPair> pairs[4];
   std::vector<Eigen::Vector2d> midpoints;
   std::vector<int> rank;  // rank[i]: arc i's place in its byQuadrant list
 };

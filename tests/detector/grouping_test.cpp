@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <random>
 
 #include "detector/grouping.h"
@@ -114,4 +115,80 @@ TEST_CASE("grouping is bounded on clutter") {
   std::vector<dockring::ArcTriplet> triplets;
   dockring::findTriplets(s.arcs, o, &scratch, &triplets);
   CHECK(triplets.size() <= 50);
+}
+
+TEST_CASE("pair centres found on demand: the same triplets and two-arc pairs as found for all") {
+  // Forty ellipses, some overlapping: many pairs, within an ellipse and across two.
+  std::mt19937 rng(23);
+  cv::Mat img(360, 480, CV_8UC1, cv::Scalar(170));
+  for (int i = 0; i < 40; ++i) {
+    dockring::test::fillEllipse(img, dockring::test::randomEllipse(rng, {480, 360}, 8, 50, 0.4),
+                                i % 2 ? 40 : 110);
+  }
+  dockring::test::addNoise(img, 5, 8);
+  const auto s = dockring::test::edgesAndArcs(img);
+  dockring::GroupingOptions o;
+  o.maxPairFits = 200;
+  dockring::GroupingScratch scratch;
+  std::vector<dockring::ArcTriplet> triplets;
+  dockring::findTriplets(s.arcs, o, &scratch, &triplets);
+  REQUIRE(triplets.size() < static_cast<size_t>(o.maxTriplets));
+
+  // Every candidate pair's centre, as if found eagerly.
+  std::vector<Eigen::Vector2d> mids;
+  std::vector<dockring::ArcPair> centred[4];
+  int unknown = 0;
+  for (int q = 0; q < 4; ++q) {
+    for (const dockring::ArcPair& p : scratch.candidates[q]) {
+      unknown += p.centreState == dockring::ArcPair::Centre::Unknown;
+      dockring::ArcPair withCentre = p;
+      if (dockring::pairCentre(s.arcs, s.arcs.arcs[p.first], s.arcs.arcs[p.second], o.chordSamples,
+                               &mids, &withCentre.centre)) {
+        centred[q].push_back(withCentre);
+      }
+    }
+  }
+  INFO("candidate pairs " << scratch.candidates[0].size() + scratch.candidates[1].size() +
+                                 scratch.candidates[2].size() + scratch.candidates[3].size()
+                          << ", centred "
+                          << centred[0].size() + centred[1].size() + centred[2].size() +
+                                 centred[3].size());
+  CHECK(unknown > 0);  // some centres were never needed
+  // The two-arc pairs: the first maxPairFits centred pairs, in quarter order.
+  std::vector<std::pair<int, int>> expected, got;
+  for (const auto& list : centred) {
+    for (const auto& p : list) {
+      if (expected.size() < static_cast<size_t>(o.maxPairFits)) {
+        expected.push_back({p.first, p.second});
+      }
+    }
+  }
+  for (const auto& list : scratch.pairs) {
+    for (const auto& p : list) got.push_back({p.first, p.second});
+  }
+  REQUIRE(expected.size() == static_cast<size_t>(o.maxPairFits));
+  CHECK(got == expected);
+  // The triplets: every two centred pairs sharing an arc whose centres agree.
+  std::vector<std::array<int, 3>> want, have;
+  for (int q = 0; q < 4; ++q) {
+    for (const auto& p1 : centred[q]) {
+      for (const auto& p2 : centred[(q + 1) % 4]) {
+        if (p2.first != p1.second) continue;
+        int minX = 1 << 30, maxX = -1, minY = 1 << 30, maxY = -1;
+        for (int id : {p1.first, p1.second, p2.second}) {
+          const Arc& a = s.arcs.arcs[id];
+          minX = std::min(minX, a.minX), maxX = std::max(maxX, a.maxX);
+          minY = std::min(minY, a.minY), maxY = std::max(maxY, a.maxY);
+        }
+        const double tol = std::max(o.centreTolerance, o.centreToleranceRelative * 0.5 *
+                                                           std::max(maxX - minX, maxY - minY));
+        if ((p1.centre - p2.centre).norm() <= tol) want.push_back({p1.first, p1.second, p2.second});
+      }
+    }
+  }
+  for (const auto& t : triplets) have.push_back({t.arcs[0], t.arcs[1], t.arcs[2]});
+  std::sort(want.begin(), want.end());
+  std::sort(have.begin(), have.end());
+  CHECK(!want.empty());
+  CHECK(have == want);
 }
