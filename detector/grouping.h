@@ -84,7 +84,8 @@ struct GroupingScratch {
 };
 
 // All triplets of `arcs` whose arcs share a polarity, passing the pair constraints and the
-// centre test, longest arcs first and at most options.maxTriplets.
+// centre test, longest arcs first and at most options.maxTriplets; scratch->pairs gets the pairs
+// for the two-arc fits.
 void findTriplets(const ArcSet& arcs, const GroupingOptions& options, GroupingScratch* scratch,
                   std::vector<ArcTriplet>* triplets);
 

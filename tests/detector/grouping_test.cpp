@@ -24,6 +24,15 @@ int longestArc(const dockring::ArcSet& set, ArcQuadrant q, double x, double y, d
   return best;
 }
 
+// findTriplets' triplets; `scratch` keeps its pairs.
+std::vector<dockring::ArcTriplet> tripletsOf(const dockring::ArcSet& arcs,
+                                             const dockring::GroupingOptions& o,
+                                             dockring::GroupingScratch* scratch) {
+  std::vector<dockring::ArcTriplet> triplets;
+  dockring::findTriplets(arcs, o, scratch, &triplets);
+  return triplets;
+}
+
 }  // namespace
 
 TEST_CASE("eq. 4: only the next quarter is adjacent") {
@@ -76,8 +85,7 @@ TEST_CASE("arcs of two different ellipses fail the pair constraints or the centr
     dockring::test::fillEllipse(img, e2, 40);
     const auto s = dockring::test::edgesAndArcs(img);
     dockring::GroupingScratch scratch;
-    std::vector<dockring::ArcTriplet> triplets;
-    dockring::findTriplets(s.arcs, o, &scratch, &triplets);
+    const std::vector<dockring::ArcTriplet> triplets = tripletsOf(s.arcs, o, &scratch);
     bool found1 = false, found2 = false;
     for (const auto& t : triplets) {
       int left = 0;
@@ -112,9 +120,7 @@ TEST_CASE("grouping is bounded on clutter") {
   dockring::GroupingOptions o;
   o.maxTriplets = 50;
   dockring::GroupingScratch scratch;
-  std::vector<dockring::ArcTriplet> triplets;
-  dockring::findTriplets(s.arcs, o, &scratch, &triplets);
-  CHECK(triplets.size() <= 50);
+  CHECK(tripletsOf(s.arcs, o, &scratch).size() <= 50);
 }
 
 TEST_CASE("pair centres found on demand: the same triplets and two-arc pairs as found for all") {
@@ -130,8 +136,7 @@ TEST_CASE("pair centres found on demand: the same triplets and two-arc pairs as 
   dockring::GroupingOptions o;
   o.maxPairFits = 200;
   dockring::GroupingScratch scratch;
-  std::vector<dockring::ArcTriplet> triplets;
-  dockring::findTriplets(s.arcs, o, &scratch, &triplets);
+  const std::vector<dockring::ArcTriplet> triplets = tripletsOf(s.arcs, o, &scratch);
   REQUIRE(triplets.size() < static_cast<size_t>(o.maxTriplets));
 
   // Every candidate pair's centre, as if found eagerly.
