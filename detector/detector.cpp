@@ -441,11 +441,10 @@ bool EllipseDetector::inOneCandidate(int arc1, int arc2) const {
 
 void EllipseDetector::evaluateCandidates(StageTimes* ms) {
   for (const ArcTriplet& triplet : triplets_) evaluateGroup(triplet.arcs, 3, ms);
-  // Two-arc groups reach ellipses that occlusion or small size left with fewer quarters.
-  int budget = grouping_.maxPairFits;
+  // Two-arc groups reach ellipses that occlusion or small size left with fewer quarters
+  // (findTriplets leaves at most grouping_.maxPairFits of them).
   for (const auto& pairs : groupingScratch_.pairs) {
     for (const ArcPair& p : pairs) {
-      if (budget-- <= 0) return;
       // Both arcs already in one accepted candidate: the pair would refit that ellipse.
       if (inOneCandidate(p.first, p.second)) continue;
       const int ids[2] = {p.first, p.second};

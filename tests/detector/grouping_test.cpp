@@ -135,6 +135,7 @@ TEST_CASE("pair centres found on demand: the same triplets and two-arc pairs as 
   const auto s = dockring::test::edgesAndArcs(img);
   dockring::GroupingOptions o;
   o.maxPairFits = 200;
+  o.centreToleranceRelative = 0;  // one fixed tolerance, for the eager triplets below
   dockring::GroupingScratch scratch;
   const std::vector<dockring::ArcTriplet> triplets = tripletsOf(s.arcs, o, &scratch);
   REQUIRE(triplets.size() < static_cast<size_t>(o.maxTriplets));
@@ -178,16 +179,8 @@ TEST_CASE("pair centres found on demand: the same triplets and two-arc pairs as 
   for (int q = 0; q < 4; ++q) {
     for (const auto& p1 : centred[q]) {
       for (const auto& p2 : centred[(q + 1) % 4]) {
-        if (p2.first != p1.second) continue;
-        int minX = 1 << 30, maxX = -1, minY = 1 << 30, maxY = -1;
-        for (int id : {p1.first, p1.second, p2.second}) {
-          const Arc& a = s.arcs.arcs[id];
-          minX = std::min(minX, a.minX), maxX = std::max(maxX, a.maxX);
-          minY = std::min(minY, a.minY), maxY = std::max(maxY, a.maxY);
-        }
-        const double tol = std::max(o.centreTolerance, o.centreToleranceRelative * 0.5 *
-                                                           std::max(maxX - minX, maxY - minY));
-        if ((p1.centre - p2.centre).norm() <= tol) want.push_back({p1.first, p1.second, p2.second});
+        if (p2.first != p1.second || (p1.centre - p2.centre).norm() > o.centreTolerance) continue;
+        want.push_back({p1.first, p1.second, p2.second});
       }
     }
   }
