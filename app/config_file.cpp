@@ -87,6 +87,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"coarse", "enabled", &o.coarse.enabled},
       {"coarse", "max_pixels", &o.coarse.maxPixels},
       {"coarse", "full_resolution_fallback", &o.coarse.fullResolutionFallback},
+      {"coarse", "quick_look_pixels", &o.coarse.quickLookPixels},
       {"second_look", "enabled", &o.secondLook.enabled},
       {"second_look", "canny_low", &o.secondLook.cannyLow},
       {"second_look", "canny_high", &o.secondLook.cannyHigh},

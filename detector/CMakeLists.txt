@@ -9,6 +9,7 @@ add_library(dockring_detector
   edges.cpp
   ellipse_fit.cpp
   ellipse_geometry.cpp
+  gray_reduction.cpp
   grouping.cpp
   profile_search.cpp
   refinement.cpp

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "detector/detector.h"
+#include "detector/gray_reduction.h"
 
 namespace dockring {
 
@@ -43,7 +44,46 @@ void scaleArcs(const ArcSet& from, int f, ArcSet* to) {
 
 std::string CoarseOptions::Check() const {
   if (maxPixels < 64 * 64) return "coarse.max_pixels must be >= 4096";
+  if (quickLookPixels < 0) return "coarse.quick_look_pixels must be >= 0";
   return profile.Check();
+}
+
+int EllipseDetector::detectReduced(const cv::Mat& image, int f, Detection* out) {
+  auto t = Clock::now();
+  if (!coarseDetector_) {
+    DetectorOptions reduced = options_;
+    reduced.coarse.enabled = false;
+    coarseDetector_ = std::make_unique<EllipseDetector>(reduced);
+  }
+  // Averaging f x f blocks: the reduced frame is also less noisy.
+  reduceToGray(image, f, &reduced_);
+  double resizeMs = msSince(t);
+  Detection& result = *out;
+  StageTimes quickMs;
+  const int quickPixels = options_.coarse.quickLookPixels;
+  if (quickPixels > 0 && static_cast<double>(reduced_.cols) * reduced_.rows > quickPixels) {
+    if (!quickDetector_) {
+      DetectorOptions quick = coarseDetector_->options();
+      quick.secondLook.enabled = false;
+      quick.thinBand.enabled = false;
+      quickDetector_ = std::make_unique<EllipseDetector>(quick);
+    }
+    t = Clock::now();
+    // From the reduced frame, not the full one: a quarter of the pixels to read again.
+    cv::resize(reduced_, quickReduced_, cv::Size(reduced_.cols / 2, reduced_.rows / 2), 0, 0,
+               cv::INTER_AREA);
+    resizeMs += msSince(t);
+    quickDetector_->detect(quickReduced_, DetectMode::Ring, out);
+    if (!result.ellipses.empty() && !quickDetector_->firstLookInDoubt()) {
+      result.ms.edges += resizeMs;
+      return 2 * f;
+    }
+    quickMs = result.ms;
+  }
+  coarseDetector_->detect(reduced_, DetectMode::Ring, out);
+  addStageTimes(quickMs, &result.ms);
+  result.ms.edges += resizeMs;
+  return f;
 }
 
 bool EllipseDetector::detectCoarse(const cv::Mat& image, Detection* out) {
@@ -51,22 +91,16 @@ bool EllipseDetector::detectCoarse(const cv::Mat& image, Detection* out) {
   const int f = reductionFactor(image.size(), options_.coarse.maxPixels);
   if (f == 1) return false;
   const auto start = Clock::now();
-  if (!coarseDetector_) {
-    DetectorOptions reduced = options_;
-    reduced.coarse.enabled = false;
-    coarseDetector_ = std::make_unique<EllipseDetector>(reduced);
-  }
-  // Averaging f x f blocks: the reduced frame is also less noisy.
-  cv::resize(image, reduced_, cv::Size(image.cols / f, image.rows / f), 0, 0, cv::INTER_AREA);
-  const double resizeMs = msSince(start);
-  coarseDetector_->detect(reduced_, DetectMode::Ring, out);
+  const int reduction = detectReduced(image, f, out);
+  const EllipseDetector& used = reduction == f ? *coarseDetector_ : *quickDetector_;
   Detection& result = *out;
-  result.ms.edges += resizeMs;
-  candidates_ = coarseDetector_->candidates();
-  for (DetectedEllipse& c : candidates_) c.ellipse = scaledUp(c.ellipse, f);
-  scaleArcs(coarseDetector_->arcs(), f, &arcs_);
+  firstLookInDoubt_ = used.firstLookInDoubt();
+  candidates_ = used.candidates();
+  for (DetectedEllipse& c : candidates_) c.ellipse = scaledUp(c.ellipse, reduction);
+  scaleArcs(used.arcs(), reduction, &arcs_);
   if (result.ellipses.empty()) {
     if (!options_.coarse.fullResolutionFallback) {
+      lastReduction_ = reduction;
       result.ms.total = msSince(start);
       return true;
     }
@@ -77,9 +111,9 @@ bool EllipseDetector::detectCoarse(const cv::Mat& image, Detection* out) {
   }
   const auto refineStart = Clock::now();
   DetectedEllipse& ring = result.ellipses[0];
-  ring.ellipse = scaledUp(ring.ellipse, f);
+  ring.ellipse = scaledUp(ring.ellipse, reduction);
   // The reduced scale's error is about a reduced pixel: search that far and a little more.
-  const double range = 2.0 * f + 2;
+  const double range = 2.0 * reduction + 2;
   DetectedEllipse refit = ring;
   if (searchAlongNormals(image, ring.ellipse, ring.polarity, range, options_.coarse.profile,
                          options_.fit, options_.validation, &coarseProfile_, &refit) &&
@@ -95,6 +129,7 @@ bool EllipseDetector::detectCoarse(const cv::Mat& image, Detection* out) {
     arcs_.arcs = coarseProfile_.arcs.arcs;
   }
   result.ms.refine += msSince(refineStart);
+  lastReduction_ = reduction;
   result.ms.total = msSince(start);
   return true;
 }

@@ -71,6 +71,16 @@ double msSince(Clock::time_point t0) {
 }
 }  // namespace
 
+void addStageTimes(const StageTimes& spent, StageTimes* ms) {
+  ms->edges += spent.edges;
+  ms->arcs += spent.arcs;
+  ms->grouping += spent.grouping;
+  ms->fit += spent.fit;
+  ms->validate += spent.validate;
+  ms->refine += spent.refine;
+  ms->total += spent.total;
+}
+
 std::string DetectorOptions::Check() const {
   for (const std::string& problem :
        {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
@@ -138,6 +148,8 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   arcs_.arcs.clear();
   candidates_.clear();
   largestNearMiss_ = 0;
+  lastReduction_ = 1;
+  firstLookInDoubt_ = false;
   if (image.empty() || image.rows < 8 || image.cols < 8) return;
   if (const std::string reason = oversizeReason(image.size()); !reason.empty()) {
     throw std::length_error("frame too large (" + reason + ")");
@@ -171,7 +183,8 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
                      result.ellipses[0].ellipse.a < look.smallRingShare * shortSide &&
                      (darkAround(edges_.gray, result.ellipses[0].ellipse) ||
                       largestNearMiss_ > look.replaceScale * result.ellipses[0].ellipse.a);
-  if (mode == DetectMode::Ring && (result.ellipses.empty() || small) && look.enabled) {
+  firstLookInDoubt_ = mode == DetectMode::Ring && (result.ellipses.empty() || small);
+  if (firstLookInDoubt_ && look.enabled) {
     // A small ring may be a marker inside a faint hatch, or a port beside a ring whose shaded
     // side is faint: the second look may find the ring.
     const std::optional<DetectedEllipse> first =

@@ -108,6 +108,12 @@ struct CoarseOptions {
   // When the reduced frame shows no ring, search the full frame at full resolution too: small
   // rings are found, at the full cost on every frame without a ring.
   bool fullResolutionFallback = false;
+  // When the reduced frame still has more than this many pixels (4096x3000 at half scale), a
+  // quick look goes first at twice the reduction: the first look alone, its ring standing unless
+  // it is one the second look would look past (SecondLookOptions::smallRingShare); else the
+  // reduced frame is searched as before. A ring found there costs about a quarter of the
+  // reduced frame's search, a frame without one that much more. 0: no quick look.
+  int quickLookPixels = 1000000;
   // The refit at full resolution; a ring whose refit fails (partly hidden) keeps the reduced
   // scale's ellipse, scaled up.
   ProfileSearchOptions profile;
@@ -141,6 +147,9 @@ struct StageTimes {
   double edges = 0, arcs = 0, grouping = 0, fit = 0, validate = 0, refine = 0, total = 0;
 };
 
+// Adds each of `spent`'s times to `ms`'s: one frame's searches, one after another.
+void addStageTimes(const StageTimes& spent, StageTimes* ms);
+
 struct Detection {
   std::vector<DetectedEllipse> ellipses;  // best first; at most one in ring mode
   StageTimes ms;
@@ -164,6 +173,13 @@ class EllipseDetector {
   // Every validated candidate of the last detect(), distinct and best first.
   const std::vector<DetectedEllipse>& candidates() const { return candidates_; }
   const DetectorOptions& options() const { return options_; }
+  // The factor the frame was reduced by where the last detect() found its answer (or looked
+  // last): 1 on the direct path, CoarseOptions' factor, or twice it after a quick look.
+  int lastReduction() const { return lastReduction_; }
+  // True when the last detect()'s first look found no ring, or one the second look is there to
+  // look past (small, with darkness around it or a far larger near miss), whether or not the
+  // second look then ran.
+  bool firstLookInDoubt() const { return firstLookInDoubt_; }
 
  private:
   // Where a look's edge map comes from.
@@ -193,6 +209,9 @@ class EllipseDetector {
   // Ring mode at a reduced scale, refitted at full resolution (CoarseOptions); false when the
   // frame is small enough for the direct path.
   bool detectCoarse(const cv::Mat& image, Detection* out);
+  // Ring mode on `image` reduced by `f` (after a quick look at 2f, where CoarseOptions asks for
+  // one) into `out`; returns the reduction of the answer: 2f when the quick look's stood.
+  int detectReduced(const cv::Mat& image, int f, Detection* out);
   // Fits, validates and keeps one group of arcs; true when it became a candidate.
   bool evaluateGroup(const int* ids, int count, StageTimes* ms);
   void evaluateCandidates(StageTimes* ms);
@@ -222,9 +241,12 @@ class EllipseDetector {
   std::vector<uint8_t> sampleStates_;
   std::vector<int> magnitudeScratch_;
   std::vector<double> partnerScratch_;
-  // The coarse path: the reduced frame, its own detector (coarse off), the full-resolution refit.
-  cv::Mat reduced_;
-  std::unique_ptr<EllipseDetector> coarseDetector_;
+  // The coarse path: the reduced frame, its own detector (coarse off), the full-resolution refit;
+  // the quick look's frame and detector (the first look alone).
+  cv::Mat reduced_, quickReduced_;
+  std::unique_ptr<EllipseDetector> coarseDetector_, quickDetector_;
+  int lastReduction_ = 1;
+  bool firstLookInDoubt_ = false;
   ProfileScratch coarseProfile_;
   ThinBandScratch thinBandScratch_;
   BlurScratch blurScratch_;

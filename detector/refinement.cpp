@@ -60,9 +60,12 @@ void gatherSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
   const int samples = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
   const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
   int lastX = -1, lastY = -1;
+  // The ellipse's angle taken once; the same points and normals as ellipsePoint/ellipseNormal.
+  const EllipseFrame frame(e);
   for (int k = 0; k < samples; ++k) {
     const double t = 2.0 * M_PI * k / samples;
-    const Eigen::Vector2d p = ellipsePoint(e, t), n = ellipseNormal(e, t);
+    const double ct = std::cos(t), st = std::sin(t);
+    const Eigen::Vector2d p = frame.point(ct, st), n = frame.normal(ct, st);
     const int ix = static_cast<int>(std::lround(p.x())), iy = static_cast<int>(std::lround(p.y()));
     if (ix < r || iy < r || ix >= w - r || iy >= h - r) continue;
     // The backing pixel nearest to the perimeter point, if any.

@@ -9,16 +9,6 @@ namespace dockring {
 
 namespace {
 
-void addTimes(const StageTimes& spent, StageTimes* ms) {
-  ms->edges += spent.edges;
-  ms->arcs += spent.arcs;
-  ms->grouping += spent.grouping;
-  ms->fit += spent.fit;
-  ms->validate += spent.validate;
-  ms->refine += spent.refine;
-  ms->total += spent.total;
-}
-
 // The axis direction's change a frame from `before` to `now`, `gap` frames apart; none when
 // either is nearly a circle, whose axis direction means nothing.
 double turnPerFrame(const Ellipse& before, const Ellipse& now, int gap) {
@@ -186,7 +176,7 @@ bool RingTracker::searchWindow(const cv::Mat& frame, const Ellipse& p, Detection
   window_ = *window;
   const StageTimes spent = result->ms;
   detector_.detect(frame(*window), DetectMode::Ring, result);
-  addTimes(spent, &result->ms);
+  addStageTimes(spent, &result->ms);
   for (auto& e : result->ellipses) {
     e.ellipse.x += window->x;
     e.ellipse.y += window->y;
@@ -232,7 +222,7 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
     sinceFullSearch_ = 0;
     const StageTimes spent = result.ms;
     detector_.detect(frame, DetectMode::Ring, &result);
-    addTimes(spent, &result.ms);
+    addStageTimes(spent, &result.ms);
     // The periodic full search missing a confirmed track (a blurred or faint frame) does not end
     // it: the normals may still find the ring where it was predicted.
     if (result.ellipses.empty() && predicted && refresh) {

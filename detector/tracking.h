@@ -105,9 +105,9 @@ class RingTracker {
   // Where the next frame's ring is expected: a confirmed track's constant-velocity and
   // constant-growth step per frame, or where it was while the track coasts; none without one.
   std::optional<Ellipse> predictRing(cv::Size frame) const;
-  // Whether `next`, `frames` frames after `previous`, is the same ring.
   // Whether the window about `p` is small enough to search on any miss.
   bool cheapWindow(const Ellipse& p, cv::Size frame) const;
+  // Whether `next`, `frames` frames after `previous`, is the same ring.
   bool sameTrack(const Ellipse& previous, const Ellipse& next, int frames, cv::Size frame) const;
 
   // The detector of the last detection (full frame or window).

@@ -8,6 +8,7 @@ set(DETECTOR_CORE_TESTS
   edges_test.cpp
   ellipse_fit_test.cpp
   ellipse_geometry_test.cpp
+  gray_reduction_test.cpp
   grouping_test.cpp
   hostile_input_test.cpp
   profile_search_test.cpp

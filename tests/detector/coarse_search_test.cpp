@@ -63,6 +63,37 @@ TEST_CASE("rings too small for the half scale: missed, unless the full-resolutio
   CHECK(centreError(withFallback.detect(frame, DetectMode::Ring), truth) < 0.5);
 }
 
+TEST_CASE("12 MP: the quick look's ring at quarter scale stands, refitted at full resolution",
+          "[coarse]") {
+  const cv::Size k12MP(4096, 3000);
+  // 112 px at quarter scale: above the second look's small rings (12 % of 750), so not in doubt.
+  const Ellipse truth{2050.4, 1490.2, 450.3, 331.7, 0.7};
+  const cv::Mat frame = test::ringScene(k12MP, truth, 3.0, 11);
+  EllipseDetector quick;
+  const Detection q = quick.detect(frame, DetectMode::Ring);
+  REQUIRE(q.ellipses.size() == 1);
+  CHECK(quick.lastReduction() == 4);
+  CHECK(centreError(q, truth) < 0.3);
+  CHECK(std::abs(q.ellipses[0].ellipse.a - truth.a) < 0.5);
+  DetectorOptions noQuick;
+  noQuick.coarse.quickLookPixels = 0;
+  EllipseDetector half(noQuick);
+  const Detection h = half.detect(frame, DetectMode::Ring);
+  REQUIRE(h.ellipses.size() == 1);
+  CHECK(half.lastReduction() == 2);
+  CHECK(centreError(q, truth) <= centreError(h, truth) + 0.2);
+}
+
+TEST_CASE("12 MP: a ring too small for the quick look is found at half scale", "[coarse]") {
+  // Semi-major axis 16 px: 4 at quarter scale, under selection.minRingSemiAxis (5); 8 at half.
+  const Ellipse truth{1500.0, 1100.0, 16.0, 14.0, 0.3};
+  const cv::Mat frame = test::ringScene({4096, 3000}, truth, 1.0, 13);
+  EllipseDetector detector;
+  const Detection d = detector.detect(frame, DetectMode::Ring);
+  CHECK(centreError(d, truth) < 0.5);
+  CHECK(detector.lastReduction() == 2);
+}
+
 TEST_CASE("frames within coarse.max_pixels take the direct path", "[coarse]") {
   const Ellipse truth{640.2, 480.7, 150.0, 100.0, 0.2};
   const cv::Mat frame = test::ringScene({1280, 960}, truth, 2.0, 3);
@@ -73,6 +104,7 @@ TEST_CASE("frames within coarse.max_pixels take the direct path", "[coarse]") {
   REQUIRE(d.ellipses.size() == 1);
   CHECK(c.ellipses[0].ellipse.x == d.ellipses[0].ellipse.x);
   CHECK(c.ellipses[0].ellipse.a == d.ellipses[0].ellipse.a);
+  CHECK(coarse.lastReduction() == 1);
   DetectorOptions bad;
   bad.coarse.maxPixels = 10;
   CHECK(bad.Check() == "coarse.max_pixels must be >= 4096");

@@ -1,0 +1,65 @@
+// The coarse path's reduction of a large frame to gray (reduceToGray).
+#include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "detector/gray_reduction.h"
+
+namespace dockring {
+
+namespace {
+
+// The largest difference between `a` and `b`, in grey levels.
+double maxDifference(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  double most = 0;
+  cv::minMaxLoc(d, nullptr, &most);
+  return most;
+}
+
+// OpenCV's pair: the block average, then the colour weights.
+cv::Mat openCvGray(const cv::Mat& bgr, int f) {
+  cv::Mat reduced, gray;
+  cv::resize(bgr, reduced, cv::Size(bgr.cols / f, bgr.rows / f), 0, 0, cv::INTER_AREA);
+  cv::cvtColor(reduced, gray, cv::COLOR_BGR2GRAY);
+  return gray;
+}
+
+}  // namespace
+
+TEST_CASE("a BGR frame reduced to gray matches OpenCV's resize and cvtColor", "[gray_reduction]") {
+  // 1000 columns: 500 out, 31 runs of 16 and a tail of 4 for the plain loop.
+  cv::Mat bgr(604, 1000, CV_8UC3);
+  cv::randu(bgr, 0, 256);
+  cv::Mat gray;
+  reduceToGray(bgr, 2, &gray);
+  REQUIRE(gray.type() == CV_8UC1);
+  REQUIRE(gray.size() == cv::Size(500, 302));
+  CHECK(maxDifference(gray, openCvGray(bgr, 2)) <= 1);
+  // Each channel counts: a pure blue, green and red frame.
+  for (int c = 0; c < 3; ++c) {
+    cv::Scalar colour(0, 0, 0);
+    colour[c] = 255;
+    const cv::Mat plain(64, 64, CV_8UC3, colour);
+    reduceToGray(plain, 2, &gray);
+    CHECK(maxDifference(gray, openCvGray(plain, 2)) <= 1);
+  }
+  reduceToGray(bgr, 4, &gray);
+  REQUIRE(gray.size() == cv::Size(250, 151));
+  CHECK(maxDifference(gray, openCvGray(bgr, 4)) <= 1);
+}
+
+TEST_CASE("other images are averaged and keep their type", "[gray_reduction]") {
+  cv::Mat mono(300, 400, CV_8UC1), deep(300, 400, CV_16UC3);
+  cv::randu(mono, 0, 256);
+  cv::randu(deep, 0, 65536);
+  cv::Mat out, expected;
+  reduceToGray(mono, 2, &out);
+  cv::resize(mono, expected, cv::Size(200, 150), 0, 0, cv::INTER_AREA);
+  CHECK(maxDifference(out, expected) == 0);
+  reduceToGray(deep, 2, &out);
+  CHECK(out.type() == CV_16UC3);
+  CHECK(out.size() == cv::Size(200, 150));
+}
+
+}  // namespace dockring
