@@ -88,6 +88,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"coarse", "max_pixels", &o.coarse.maxPixels},
       {"coarse", "full_resolution_fallback", &o.coarse.fullResolutionFallback},
       {"coarse", "quick_look_pixels", &o.coarse.quickLookPixels},
+      {"coarse", "quick_look_min_support", &o.coarse.quickLookMinSupport},
       {"second_look", "enabled", &o.secondLook.enabled},
       {"second_look", "canny_low", &o.secondLook.cannyLow},
       {"second_look", "canny_high", &o.secondLook.cannyHigh},

@@ -42,43 +42,100 @@ void scaleArcs(const ArcSet& from, int f, ArcSet* to) {
 
 }  // namespace
 
+bool EllipseDetector::refitAtFullResolution(const cv::Mat& image, int reduction,
+                                            DetectedEllipse* ring) {
+  ring->ellipse = scaledUp(ring->ellipse, reduction);
+  // The reduced scale's error is about a reduced pixel: search that far and a little more.
+  const double range = 2.0 * reduction + 2;
+  DetectedEllipse refit = *ring;
+  if (!searchAlongNormals(image, ring->ellipse, ring->polarity, range, options_.coarse.profile,
+                          options_.fit, options_.validation, &coarseProfile_, &refit) ||
+      std::hypot(refit.ellipse.x - ring->ellipse.x, refit.ellipse.y - ring->ellipse.y) > range ||
+      std::abs(refit.ellipse.a - ring->ellipse.a) > range) {
+    return false;
+  }
+  ring->ellipse = refit.ellipse;
+  ring->support = refit.support;
+  ring->tightSupport = refit.tightSupport;
+  ring->arcs = refit.arcs;
+  ring->arcCount = refit.arcCount;
+  return true;
+}
+
+bool EllipseDetector::quickRingStands(const Detection& quick, cv::Size size) const {
+  if (quick.ellipses.empty() || quickDetector_->firstLookInDoubt()) return false;
+  const DetectedEllipse& ring = quick.ellipses[0];
+  // Only a ring in full view: at the reduced scale an occluder's edges beside a gap blur into
+  // one another, and a gap's explanation is the direct path's to judge. And only the ring's
+  // signature, a concentric partner, where its face is in the frame: a round occluder over a
+  // partly hidden ring is a whole ellipse, the ring not.
+  return ring.visibleShare >= 1.0 && (ring.partnerScale > 0 || !faceInFrame(ring.ellipse, size));
+}
+
 std::string CoarseOptions::Check() const {
   if (maxPixels < 64 * 64) return "coarse.max_pixels must be >= 4096";
   if (quickLookPixels < 0) return "coarse.quick_look_pixels must be >= 0";
+  if (!(quickLookMinSupport >= 0 && quickLookMinSupport <= 1)) {
+    return "coarse.quick_look_min_support must be in [0, 1]";
+  }
   return profile.Check();
 }
 
 int EllipseDetector::detectReduced(const cv::Mat& image, int f, Detection* out) {
   auto t = Clock::now();
-  if (!coarseDetector_) {
-    DetectorOptions reduced = options_;
-    reduced.coarse.enabled = false;
-    coarseDetector_ = std::make_unique<EllipseDetector>(reduced);
+  // At f 1 there is no reduced frame: the quick look alone, the direct path after it.
+  const cv::Mat* frame = &image;
+  if (f > 1) {
+    if (!coarseDetector_) {
+      DetectorOptions reduced = options_;
+      reduced.coarse.enabled = false;
+      coarseDetector_ = std::make_unique<EllipseDetector>(reduced);
+    }
+    // Averaging f x f blocks: the reduced frame is also less noisy.
+    reduceToGray(image, f, &reduced_);
+    frame = &reduced_;
   }
-  // Averaging f x f blocks: the reduced frame is also less noisy.
-  reduceToGray(image, f, &reduced_);
   double resizeMs = msSince(t);
   Detection& result = *out;
   StageTimes quickMs;
   const int quickPixels = options_.coarse.quickLookPixels;
-  if (quickPixels > 0 && static_cast<double>(reduced_.cols) * reduced_.rows > quickPixels) {
+  if (quickPixels > 0 && static_cast<double>(frame->cols) * frame->rows > quickPixels) {
     if (!quickDetector_) {
-      DetectorOptions quick = coarseDetector_->options();
+      DetectorOptions quick = options_;
+      quick.coarse.enabled = false;
       quick.secondLook.enabled = false;
       quick.thinBand.enabled = false;
       quickDetector_ = std::make_unique<EllipseDetector>(quick);
     }
     t = Clock::now();
-    // From the reduced frame, not the full one: a quarter of the pixels to read again.
-    cv::resize(reduced_, quickReduced_, cv::Size(reduced_.cols / 2, reduced_.rows / 2), 0, 0,
-               cv::INTER_AREA);
+    // From the reduced frame where there is one: a quarter of the pixels to read again.
+    if (f > 1) {
+      cv::resize(reduced_, quickReduced_, cv::Size(reduced_.cols / 2, reduced_.rows / 2), 0, 0,
+                 cv::INTER_AREA);
+    } else {
+      reduceToGray(image, 2, &quickReduced_);
+    }
     resizeMs += msSince(t);
     quickDetector_->detect(quickReduced_, DetectMode::Ring, out);
-    if (!result.ellipses.empty() && !quickDetector_->firstLookInDoubt()) {
-      result.ms.edges += resizeMs;
-      return 2 * f;
+    if (quickRingStands(result, quickReduced_.size())) {
+      // Confirmed at full resolution: its refit along the normals must hold, nearly all round.
+      quickRing_ = result.ellipses[0];
+      t = Clock::now();
+      const bool confirmed = refitAtFullResolution(image, 2 * f, &quickRing_) &&
+                             quickRing_.support >= options_.coarse.quickLookMinSupport;
+      result.ms.refine += msSince(t);
+      if (confirmed) {
+        result.ms.edges += resizeMs;
+        return 2 * f;
+      }
     }
     quickMs = result.ms;
+  }
+  if (f == 1) {
+    result.ellipses.clear();
+    result.ms = quickMs;
+    result.ms.edges += resizeMs;
+    return 1;
   }
   coarseDetector_->detect(reduced_, DetectMode::Ring, out);
   addStageTimes(quickMs, &result.ms);
@@ -89,9 +146,10 @@ int EllipseDetector::detectReduced(const cv::Mat& image, int f, Detection* out) 
 bool EllipseDetector::detectCoarse(const cv::Mat& image, Detection* out) {
   if (!options_.coarse.enabled) return false;
   const int f = reductionFactor(image.size(), options_.coarse.maxPixels);
-  if (f == 1) return false;
+  if (f == 1 && options_.coarse.quickLookPixels <= 0) return false;
   const auto start = Clock::now();
   const int reduction = detectReduced(image, f, out);
+  if (reduction == 1) return false;  // the quick look's ring did not stand: the direct path
   const EllipseDetector& used = reduction == f ? *coarseDetector_ : *quickDetector_;
   Detection& result = *out;
   firstLookInDoubt_ = used.firstLookInDoubt();
@@ -111,20 +169,14 @@ bool EllipseDetector::detectCoarse(const cv::Mat& image, Detection* out) {
   }
   const auto refineStart = Clock::now();
   DetectedEllipse& ring = result.ellipses[0];
-  ring.ellipse = scaledUp(ring.ellipse, reduction);
-  // The reduced scale's error is about a reduced pixel: search that far and a little more.
-  const double range = 2.0 * reduction + 2;
-  DetectedEllipse refit = ring;
-  if (searchAlongNormals(image, ring.ellipse, ring.polarity, range, options_.coarse.profile,
-                         options_.fit, options_.validation, &coarseProfile_, &refit) &&
-      std::hypot(refit.ellipse.x - ring.ellipse.x, refit.ellipse.y - ring.ellipse.y) <= range &&
-      std::abs(refit.ellipse.a - ring.ellipse.a) <= range) {
+  bool refitted = true;
+  if (reduction == 2 * f) {
+    ring = quickRing_;  // refitted when it was confirmed
+  } else {
+    refitted = refitAtFullResolution(image, reduction, &ring);
+  }
+  if (refitted) {
     // The evidence of the full-resolution fit: its points, as four arcs, are what is drawn.
-    ring.ellipse = refit.ellipse;
-    ring.support = refit.support;
-    ring.tightSupport = refit.tightSupport;
-    ring.arcs = refit.arcs;
-    ring.arcCount = refit.arcCount;
     arcs_.points = coarseProfile_.arcs.points;
     arcs_.arcs = coarseProfile_.arcs.arcs;
   }

@@ -40,20 +40,6 @@ bool darkAround(const cv::Mat& gray, const Ellipse& e) {
   return around >= 0 && around < 0.5 * (inside + face);
 }
 
-// True when most of the ring face's outer edge (1.3x the ellipse) lies in a frame of `size`,
-// so that a partner could have been seen.
-bool faceInFrame(const Ellipse& e, cv::Size size) {
-  Ellipse face = e;
-  face.a *= 1.3;
-  face.b *= 1.3;
-  int inside = 0;
-  for (int k = 0; k < 64; ++k) {
-    const Eigen::Vector2d p = ellipsePoint(face, 2 * M_PI * k / 64);
-    inside += p.x() >= 0 && p.y() >= 0 && p.x() < size.width && p.y() < size.height;
-  }
-  return inside >= 0.8 * 64;
-}
-
 // True when `outer` is larger than `inner` and holds its centre.
 bool encloses(const Ellipse& outer, const Ellipse& inner) {
   return outer.a > inner.a && rayDistance(outer, Eigen::Vector2d(inner.x, inner.y)) > 0;
@@ -125,6 +111,18 @@ std::string SecondLookOptions::Check() const {
 EllipseDetector::EllipseDetector(const DetectorOptions& options) : options_(options) {
   const std::string problem = options_.Check();
   if (!problem.empty()) throw std::invalid_argument(problem);
+}
+
+bool faceInFrame(const Ellipse& e, cv::Size size) {
+  Ellipse face = e;
+  face.a *= 1.3;
+  face.b *= 1.3;
+  int inside = 0;
+  for (int k = 0; k < 64; ++k) {
+    const Eigen::Vector2d p = ellipsePoint(face, 2 * M_PI * k / 64);
+    inside += p.x() >= 0 && p.y() >= 0 && p.x() < size.width && p.y() < size.height;
+  }
+  return inside >= 0.8 * 64;
 }
 
 std::string oversizeReason(cv::Size size) {

@@ -32,6 +32,10 @@ constexpr long long kMaxDetectPixels = 100LL * 1000 * 1000;
 // the one wording for every place that refuses such a frame.
 std::string oversizeReason(cv::Size size);
 
+// True when most of the ring face's outer edge (1.3x the ellipse `e`) lies in a frame of
+// `size`, so that a concentric partner could have been seen.
+bool faceInFrame(const Ellipse& e, cv::Size size);
+
 enum class DetectMode {
   Ring,  // the docking ring: at most one dark-inside ellipse
   All,   // every ellipse of either polarity, best first
@@ -108,12 +112,16 @@ struct CoarseOptions {
   // When the reduced frame shows no ring, search the full frame at full resolution too: small
   // rings are found, at the full cost on every frame without a ring.
   bool fullResolutionFallback = false;
-  // When the reduced frame still has more than this many pixels (4096x3000 at half scale), a
-  // quick look goes first at twice the reduction: the first look alone, its ring standing unless
-  // it is one the second look would look past (SecondLookOptions::smallRingShare); else the
-  // reduced frame is searched as before. A ring found there costs about a quarter of the
-  // reduced frame's search, a frame without one that much more. 0: no quick look.
-  int quickLookPixels = 1000000;
+  // On a frame (or reduced frame) of more than this many pixels, a quick look goes first at
+  // twice the reduction (half scale for 480x360 to 1280x720, a quarter for 5 and 12 MP): the
+  // first look alone, its ring standing unless it is one the second look would look past (none,
+  // or small with darkness around it or a far larger near miss; SecondLookOptions), refitted at
+  // full resolution along its normals. Else the frame is searched as without it. A ring found
+  // there costs a fraction of the search; a frame without one, the quick look more. 0: none.
+  int quickLookPixels = 150000;
+  // ...and only when its refit at full resolution is backed along this share of its normals:
+  // an ellipse the reduced scale made of a ring and a round occluder over it is not.
+  double quickLookMinSupport = 0.9;
   // The refit at full resolution; a ring whose refit fails (partly hidden) keeps the reduced
   // scale's ellipse, scaled up.
   ProfileSearchOptions profile;
@@ -212,6 +220,12 @@ class EllipseDetector {
   // Ring mode on `image` reduced by `f` (after a quick look at 2f, where CoarseOptions asks for
   // one) into `out`; returns the reduction of the answer: 2f when the quick look's stood.
   int detectReduced(const cv::Mat& image, int f, Detection* out);
+  // True when the quick look's answer `quick`, on a frame of `size`, is taken (CoarseOptions).
+  bool quickRingStands(const Detection& quick, cv::Size size) const;
+  // `ring`, found on the frame reduced by `reduction`, scaled up and refitted along its
+  // normals in `image` (the points into coarseProfile_); false, the ring only scaled up, when
+  // the refit fails or moves it further than the reduced scale's error.
+  bool refitAtFullResolution(const cv::Mat& image, int reduction, DetectedEllipse* ring);
   // Fits, validates and keeps one group of arcs; true when it became a candidate.
   bool evaluateGroup(const int* ids, int count, StageTimes* ms);
   void evaluateCandidates(StageTimes* ms);
@@ -245,6 +259,7 @@ class EllipseDetector {
   // the quick look's frame and detector (the first look alone).
   cv::Mat reduced_, quickReduced_;
   std::unique_ptr<EllipseDetector> coarseDetector_, quickDetector_;
+  DetectedEllipse quickRing_;  // the quick look's ring, refitted at full resolution
   int lastReduction_ = 1;
   bool firstLookInDoubt_ = false;
   ProfileScratch coarseProfile_;

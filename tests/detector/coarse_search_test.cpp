@@ -94,10 +94,31 @@ TEST_CASE("12 MP: a ring too small for the quick look is found at half scale", "
   CHECK(detector.lastReduction() == 2);
 }
 
-TEST_CASE("frames within coarse.max_pixels take the direct path", "[coarse]") {
+TEST_CASE("1280x720: the quick look's ring at half scale stands; in doubt, the direct path",
+          "[coarse]") {
+  const Ellipse truth{640.2, 360.7, 150.0, 100.0, 0.2};
+  const cv::Mat frame = test::ringScene({1280, 720}, truth, 2.0, 3);
+  EllipseDetector detector;
+  const Detection d = detector.detect(frame, DetectMode::Ring);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(detector.lastReduction() == 2);
+  CHECK(centreError(d, truth) < 0.3);
+  CHECK(std::abs(d.ellipses[0].ellipse.a - truth.a) < 0.5);
+  // A small ring with darkness around it (a marker in a hatch, perhaps) is looked past: the
+  // direct path, with its second look, answers.
+  const Ellipse small{400.0, 300.0, 20.0, 16.0, 0.0};
+  const cv::Mat dark = test::ringScene({1280, 720}, small, 1.0, 5);
+  const Detection s = detector.detect(dark, DetectMode::Ring);
+  CHECK(detector.lastReduction() == 1);
+  CHECK(centreError(s, small) < 0.5);
+}
+
+TEST_CASE("frames within coarse.max_pixels and no quick look take the direct path", "[coarse]") {
   const Ellipse truth{640.2, 480.7, 150.0, 100.0, 0.2};
   const cv::Mat frame = test::ringScene({1280, 960}, truth, 2.0, 3);
-  EllipseDetector coarse, direct(coarseOff());
+  DetectorOptions noQuick;
+  noQuick.coarse.quickLookPixels = 0;
+  EllipseDetector coarse(noQuick), direct(coarseOff());
   const Detection c = coarse.detect(frame, DetectMode::Ring);
   const Detection d = direct.detect(frame, DetectMode::Ring);
   REQUIRE(c.ellipses.size() == 1);
