@@ -81,8 +81,37 @@ std::string CoarseOptions::Check() const {
   return profile.Check();
 }
 
-int EllipseDetector::detectReduced(const cv::Mat& image, int f, Detection* out) {
+bool EllipseDetector::quickLook(const cv::Mat& image, const cv::Mat& frame, int f, Detection* out) {
+  if (!quickDetector_) {
+    DetectorOptions quick = options_;
+    quick.coarse.enabled = false;
+    quick.secondLook.enabled = false;
+    quick.thinBand.enabled = false;
+    quickDetector_ = std::make_unique<EllipseDetector>(quick);
+  }
   auto t = Clock::now();
+  // From the reduced frame where there is one: a quarter of the pixels to read again.
+  if (f > 1) {
+    cv::resize(frame, quickReduced_, cv::Size(frame.cols / 2, frame.rows / 2), 0, 0,
+               cv::INTER_AREA);
+  } else {
+    reduceToGray(image, 2, &quickReduced_);
+  }
+  const double resizeMs = msSince(t);
+  quickDetector_->detect(quickReduced_, DetectMode::Ring, out);
+  out->ms.edges += resizeMs;
+  if (!quickRingStands(*out, quickReduced_.size())) return false;
+  // Confirmed at full resolution: its refit along the normals must hold, nearly all round.
+  quickRing_ = out->ellipses[0];
+  t = Clock::now();
+  const bool confirmed = refitAtFullResolution(image, 2 * f, &quickRing_) &&
+                         quickRing_.support >= options_.coarse.quickLookMinSupport;
+  out->ms.refine += msSince(t);
+  return confirmed;
+}
+
+int EllipseDetector::detectReduced(const cv::Mat& image, int f, Detection* out) {
+  const auto t = Clock::now();
   // At f 1 there is no reduced frame: the quick look alone, the direct path after it.
   const cv::Mat* frame = &image;
   if (f > 1) {
@@ -95,51 +124,25 @@ int EllipseDetector::detectReduced(const cv::Mat& image, int f, Detection* out) 
     reduceToGray(image, f, &reduced_);
     frame = &reduced_;
   }
-  double resizeMs = msSince(t);
+  const double resizeMs = msSince(t);
   Detection& result = *out;
   StageTimes quickMs;
   const int quickPixels = options_.coarse.quickLookPixels;
   if (quickPixels > 0 && static_cast<double>(frame->cols) * frame->rows > quickPixels) {
-    if (!quickDetector_) {
-      DetectorOptions quick = options_;
-      quick.coarse.enabled = false;
-      quick.secondLook.enabled = false;
-      quick.thinBand.enabled = false;
-      quickDetector_ = std::make_unique<EllipseDetector>(quick);
-    }
-    t = Clock::now();
-    // From the reduced frame where there is one: a quarter of the pixels to read again.
-    if (f > 1) {
-      cv::resize(reduced_, quickReduced_, cv::Size(reduced_.cols / 2, reduced_.rows / 2), 0, 0,
-                 cv::INTER_AREA);
-    } else {
-      reduceToGray(image, 2, &quickReduced_);
-    }
-    resizeMs += msSince(t);
-    quickDetector_->detect(quickReduced_, DetectMode::Ring, out);
-    if (quickRingStands(result, quickReduced_.size())) {
-      // Confirmed at full resolution: its refit along the normals must hold, nearly all round.
-      quickRing_ = result.ellipses[0];
-      t = Clock::now();
-      const bool confirmed = refitAtFullResolution(image, 2 * f, &quickRing_) &&
-                             quickRing_.support >= options_.coarse.quickLookMinSupport;
-      result.ms.refine += msSince(t);
-      if (confirmed) {
-        result.ms.edges += resizeMs;
-        return 2 * f;
-      }
-    }
+    const bool stands = quickLook(image, *frame, f, out);
+    result.ms.edges += resizeMs;
+    if (stands) return 2 * f;
     quickMs = result.ms;
+  } else {
+    quickMs.edges = resizeMs;
   }
   if (f == 1) {
     result.ellipses.clear();
     result.ms = quickMs;
-    result.ms.edges += resizeMs;
     return 1;
   }
   coarseDetector_->detect(reduced_, DetectMode::Ring, out);
   addStageTimes(quickMs, &result.ms);
-  result.ms.edges += resizeMs;
   return f;
 }
 

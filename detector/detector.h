@@ -220,6 +220,9 @@ class EllipseDetector {
   // Ring mode on `image` reduced by `f` (after a quick look at 2f, where CoarseOptions asks for
   // one) into `out`; returns the reduction of the answer: 2f when the quick look's stood.
   int detectReduced(const cv::Mat& image, int f, Detection* out);
+  // The quick look (CoarseOptions) at `frame`, which is `image` reduced by `f` (f 1: `image`
+  // itself), into `out`; true when its ring stands, confirmed and refitted into quickRing_.
+  bool quickLook(const cv::Mat& image, const cv::Mat& frame, int f, Detection* out);
   // True when the quick look's answer `quick`, on a frame of `size`, is taken (CoarseOptions).
   bool quickRingStands(const Detection& quick, cv::Size size) const;
   // `ring`, found on the frame reduced by `reduction`, scaled up and refitted along its

@@ -17,6 +17,18 @@ double centreError(const Detection& d, const Ellipse& truth) {
   return std::hypot(d.ellipses[0].ellipse.x - truth.x, d.ellipses[0].ellipse.y - truth.y);
 }
 
+// Detects the ring of `frame` with `detector`, and checks that its answer came at `reduction`
+// and lies on `truth` as refitted at full resolution.
+Detection foundAt(EllipseDetector* detector, const cv::Mat& frame, const Ellipse& truth,
+                  int reduction) {
+  const Detection d = detector->detect(frame, DetectMode::Ring);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(detector->lastReduction() == reduction);
+  CHECK(centreError(d, truth) < 0.3);
+  CHECK(std::abs(d.ellipses[0].ellipse.a - truth.a) < 0.5);
+  return d;
+}
+
 DetectorOptions coarseOff() {
   DetectorOptions o;
   o.coarse.enabled = false;
@@ -70,11 +82,7 @@ TEST_CASE("12 MP: the quick look's ring at quarter scale stands, refitted at ful
   const Ellipse truth{2050.4, 1490.2, 450.3, 331.7, 0.7};
   const cv::Mat frame = test::ringScene(k12MP, truth, 3.0, 11);
   EllipseDetector quick;
-  const Detection q = quick.detect(frame, DetectMode::Ring);
-  REQUIRE(q.ellipses.size() == 1);
-  CHECK(quick.lastReduction() == 4);
-  CHECK(centreError(q, truth) < 0.3);
-  CHECK(std::abs(q.ellipses[0].ellipse.a - truth.a) < 0.5);
+  const Detection q = foundAt(&quick, frame, truth, 4);
   DetectorOptions noQuick;
   noQuick.coarse.quickLookPixels = 0;
   EllipseDetector half(noQuick);
@@ -99,11 +107,7 @@ TEST_CASE("1280x720: the quick look's ring at half scale stands; in doubt, the d
   const Ellipse truth{640.2, 360.7, 150.0, 100.0, 0.2};
   const cv::Mat frame = test::ringScene({1280, 720}, truth, 2.0, 3);
   EllipseDetector detector;
-  const Detection d = detector.detect(frame, DetectMode::Ring);
-  REQUIRE(d.ellipses.size() == 1);
-  CHECK(detector.lastReduction() == 2);
-  CHECK(centreError(d, truth) < 0.3);
-  CHECK(std::abs(d.ellipses[0].ellipse.a - truth.a) < 0.5);
+  foundAt(&detector, frame, truth, 2);
   // A small ring with darkness around it (a marker in a hatch, perhaps) is looked past: the
   // direct path, with its second look, answers.
   const Ellipse small{400.0, 300.0, 20.0, 16.0, 0.0};
