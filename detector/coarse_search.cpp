@@ -87,6 +87,10 @@ bool EllipseDetector::quickLook(const cv::Mat& image, const cv::Mat& frame, int 
     quick.coarse.enabled = false;
     quick.secondLook.enabled = false;
     quick.thinBand.enabled = false;
+    // Its ring is refitted at full resolution if it stands: a refinement and blur correction
+    // at the reduced scale would be replaced (the same answers on the hard yardstick's seeds).
+    quick.refinement.enabled = false;
+    quick.blurCorrection.enabled = false;
     quickDetector_ = std::make_unique<EllipseDetector>(quick);
   }
   auto t = Clock::now();
@@ -149,7 +153,11 @@ int EllipseDetector::detectReduced(const cv::Mat& image, int f, Detection* out) 
 bool EllipseDetector::detectCoarse(const cv::Mat& image, Detection* out) {
   if (!options_.coarse.enabled) return false;
   const int f = reductionFactor(image.size(), options_.coarse.maxPixels);
-  if (f == 1 && options_.coarse.quickLookPixels <= 0) return false;
+  // A frame small enough for neither a reduction nor a quick look: the direct path alone.
+  const int quickPixels = options_.coarse.quickLookPixels;
+  if (f == 1 && (quickPixels <= 0 || static_cast<double>(image.cols) * image.rows <= quickPixels)) {
+    return false;
+  }
   const auto start = Clock::now();
   const int reduction = detectReduced(image, f, out);
   if (reduction == 1) return false;  // the quick look's ring did not stand: the direct path
