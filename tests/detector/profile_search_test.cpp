@@ -136,6 +136,9 @@ TEST_CASE("ProfileSearchOptions::Check names bad fields") {
   o = {};
   o.sampleSpacing = 0.5;
   CHECK(o.Check().find("sample_spacing") != std::string::npos);
+  o = {};
+  o.firstSampleSpacing = o.sampleSpacing - 1;  // the wide search denser than the final one
+  CHECK(o.Check().find("first_sample_spacing") != std::string::npos);
 }
 
 TEST_CASE("edge points along the normals of a found ellipse lie on its boundary") {
