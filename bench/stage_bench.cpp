@@ -144,21 +144,35 @@ SizeSummary summarize(cv::Size size, const std::vector<const FrameTimes*>& list)
 
 void addTrackingTimes(const std::vector<cv::Mat>& frames, const BenchOptions& o,
                       std::vector<FrameTimes>* times) {
-  std::vector<std::vector<double>> samples(frames.size());
-  for (int r = 0; r < o.repetitions; ++r) {
-    RingTracker tracker(o.detector);
-    for (size_t i = 0; i < frames.size(); ++i) {
-      if (i > 0 && frames[i].size() != frames[i - 1].size()) tracker.reset();  // a new sequence
-      const Detection d = tracker.track(frames[i]);
-      samples[i].push_back(d.ms.total);
-      if (r == 0) {
-        (*times)[i].tracked =
-            d.ellipses.empty() ? std::nullopt : std::optional<Ellipse>(d.ellipses[0].ellipse);
-        (*times)[i].search = tracker.answeredBy();
+  cv::Mat gray;
+  RingTracker tracker(o.detector);
+  // One sequence (a run of frames of one size) at a time, all its repetitions in turn, each from
+  // a reset: the first repetition warms the tracker's buffers for the size, as timeFrames' warm
+  // detection does the full frame's, and the median keeps a warm one. The frames gray, as there.
+  for (size_t begin = 0, end = 0; begin < frames.size(); begin = end) {
+    end = begin + 1;
+    while (end < frames.size() && frames[end].size() == frames[begin].size()) ++end;
+    std::vector<std::vector<double>> samples(end - begin);
+    for (int r = 0; r < o.repetitions; ++r) {
+      tracker.reset();
+      for (size_t i = begin; i < end; ++i) {
+        const cv::Mat& frame = frames[i];
+        if (frame.channels() == 3) {
+          cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
+        } else {
+          gray = frame;
+        }
+        const Detection d = tracker.track(gray);
+        samples[i - begin].push_back(d.ms.total);
+        if (r == 0) {
+          (*times)[i].tracked =
+              d.ellipses.empty() ? std::nullopt : std::optional<Ellipse>(d.ellipses[0].ellipse);
+          (*times)[i].search = tracker.answeredBy();
+        }
       }
     }
+    for (size_t i = begin; i < end; ++i) (*times)[i].ms["tracked"] = median(samples[i - begin]);
   }
-  for (size_t i = 0; i < frames.size(); ++i) (*times)[i].ms["tracked"] = median(samples[i]);
 }
 
 void addPoseTimes(const std::vector<cv::Mat>& frames, const std::vector<CameraModel>& cameras,

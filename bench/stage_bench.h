@@ -65,8 +65,9 @@ bool edCirclesAvailable();
 std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames,
                                    const std::vector<FrameTruth>& truths, const BenchOptions& o);
 
-// Adds "tracked": the RingTracker's time per frame, the frames taken in order as a video (a new
-// sequence where the size changes), median over o.repetitions passes.
+// Adds "tracked": the RingTracker's time per frame on the gray frames, taken in order as a video
+// (a new sequence where the size changes), median over o.repetitions passes of each sequence from
+// a reset, the tracker's buffers kept between them (as a live tracker's are).
 void addTrackingTimes(const std::vector<cv::Mat>& frames, const BenchOptions& o,
                       std::vector<FrameTimes>* times);
 
