@@ -21,8 +21,10 @@ struct ProfileSearchOptions {
   // Perimeter samples are about this many pixels apart (24 to 512 samples an ellipse).
   double sampleSpacing = 3.0;
   // The first, wide search's samples are this many pixels apart: its fit has only to bring the
-  // final search within refine_range of the boundary, and its profiles are the longest.
-  double firstSampleSpacing = 6.0;
+  // final search within refine_range of the boundary, and its profiles are the longest. Sparser
+  // costs fewer answers on small rings (a band broken by 60 degrees was taken for the ring on 6
+  // of 100 noise draws at 6 px, on none at 3 px), so only the tracker's search is sparser.
+  double firstSampleSpacing = 3.0;
   // Smallest rise of intensity across the boundary, I(s + 1) - I(s - 1) in gray levels, that
   // counts as an edge: about Canny's low threshold (60 on the Sobel scale) over four.
   double minContrast = 12.0;

@@ -14,6 +14,13 @@
 
 namespace dockring {
 
+// ProfileSearchOptions with the wide first search every 6 px (TrackingOptions::profile).
+inline ProfileSearchOptions sparseFirstSearch() {
+  ProfileSearchOptions o;
+  o.firstSampleSpacing = 6.0;
+  return o;
+}
+
 struct TrackingOptions {
   // The search window is the predicted ring's bounding box scaled by this about its centre.
   double roiScale = 1.3;
@@ -53,7 +60,10 @@ struct TrackingOptions {
   // before the full frame is searched (0: the same frame). A frame without the ring (a glint,
   // heavy blur) then costs only the cheap searches; a ring that jumped is found a frame later.
   int missesBeforeFullSearch = 1;
-  ProfileSearchOptions profile;
+  // The search along the normals, its wide first search a sample every 6 px (the final every 3):
+  // a tracked frame's cost is mostly that search's long profiles (7-9 % cheaper frames, the same
+  // answers on the bench's sequences).
+  ProfileSearchOptions profile = sparseFirstSearch();
   // The window is searched only when the normals backed at least this share of their fit (a
   // ring partly hidden does, a frame without the ring, most misses, does not), or when it
   // covers at most maxCheapWindowShare of the frame: a small ring that moved further than

@@ -31,8 +31,11 @@ cv::Mat thinBandImage(double sweepDegrees) {
   cv::ellipse(big, supersampledBox(kBandOuter, 0.8, supersample), cv::Scalar(200), cv::FILLED);
   cv::Mat image;
   cv::resize(big, image, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  // Its own generator: the global one's state, and so the image, would depend on the tests run
+  // before this one.
+  cv::RNG rng(7);
   cv::Mat noise(image.size(), CV_16SC1);
-  cv::randn(noise, 0, 2);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 2);
   image.convertTo(image, CV_16SC1);
   image += noise;
   image.convertTo(image, CV_8UC1);
