@@ -37,6 +37,15 @@ double timeMs(F&& f) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
+// The frame as the detector and the tracker are timed on it: gray, converted outside the clock.
+void toGray(const cv::Mat& frame, cv::Mat* gray) {
+  if (frame.channels() == 3) {
+    cv::cvtColor(frame, *gray, cv::COLOR_BGR2GRAY);
+  } else {
+    *gray = frame;
+  }
+}
+
 const char* const kRows[] = {"edges", "arcs",  "grouping",  "fit",     "validate", "refine",
                              "total", "canny", "edcircles", "tracked", "pose"};
 
@@ -64,12 +73,7 @@ std::vector<FrameTimes> timeFrames(const std::vector<cv::Mat>& frames,
   std::vector<cv::Vec6d> ellipses;
 #endif
   for (size_t i = 0; i < frames.size(); ++i) {
-    const cv::Mat& frame = frames[i];
-    if (frame.channels() == 3) {
-      cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
-    } else {
-      gray = frame;
-    }
+    toGray(frames[i], &gray);
     std::map<std::string, std::vector<double>> samples;
     FrameTimes ft;
     const Detection warm = detector.detect(gray, o.mode);  // also warms the buffers for this size
@@ -156,12 +160,7 @@ void addTrackingTimes(const std::vector<cv::Mat>& frames, const BenchOptions& o,
     for (int r = 0; r < o.repetitions; ++r) {
       tracker.reset();
       for (size_t i = begin; i < end; ++i) {
-        const cv::Mat& frame = frames[i];
-        if (frame.channels() == 3) {
-          cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
-        } else {
-          gray = frame;
-        }
+        toGray(frames[i], &gray);
         const Detection d = tracker.track(gray);
         samples[i - begin].push_back(d.ms.total);
         if (r == 0) {
