@@ -42,6 +42,7 @@ std::string TrackingOptions::Check() const {
   if (!(minWindowSupport >= 0 && minWindowSupport <= 1))
     return "tracking.min_window_support must be in [0, 1]";
   if (missesBeforeFullSearch < 0) return "tracking.misses_before_full_search must be >= 0";
+  if (!(steadyScaleChange >= 1)) return "tracking.steady_scale_change must be >= 1";
   if (!(maxCheapWindowShare >= 0 && maxCheapWindowShare <= 1))
     return "tracking.max_cheap_window_share must be in [0, 1]";
   return profile.Check();
@@ -148,6 +149,12 @@ double RingTracker::lastMove() const {
   return std::hypot(last_->x - beforeLast_->x, last_->y - beforeLast_->y) / gap_;
 }
 
+bool RingTracker::steady() const {
+  if (!last_ || !beforeLast_) return false;
+  return std::abs(std::log(last_->a / beforeLast_->a)) <=
+         gap_ * std::log(options_.steadyScaleChange);
+}
+
 bool RingTracker::searchProfile(const cv::Mat& frame, const Ellipse& p, Detection* result) {
   const double move = lastMove();
   const double range = (options_.profileRangeShare * p.a + options_.minProfileRange +
@@ -216,7 +223,8 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
       found = searchWindow(frame, *predicted, &result);
     }
   }
-  const bool waitForFull = predicted && !refresh && missed_ < options_.missesBeforeFullSearch;
+  const bool waitForFull =
+      predicted && !refresh && missed_ < options_.missesBeforeFullSearch && steady();
   if (!found && !waitForFull) {
     answeredBy_ = TrackSearch::Full;
     sinceFullSearch_ = 0;

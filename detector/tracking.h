@@ -60,6 +60,11 @@ struct TrackingOptions {
   // before the full frame is searched (0: the same frame). A frame without the ring (a glint,
   // heavy blur) then costs only the cheap searches; a ring that jumped is found a frame later.
   int missesBeforeFullSearch = 1;
+  // ...but only while the track is steady: its last two rings differ in size by at most this
+  // factor a frame. A ring growing faster (a fast approach, a camera of few frames a second: 30 %
+  // a frame over twelve frames of the whole approach, against 5-11 % over sixty) has left the
+  // prediction's reach when both searches miss it, so the full frame is searched at once.
+  double steadyScaleChange = 1.15;
   // The search along the normals, its wide first search a sample every 6 px (the final every 3):
   // a tracked frame's cost is mostly that search's long profiles (7-9 % cheaper frames, the same
   // answers on the bench's sequences).
@@ -127,6 +132,8 @@ class RingTracker {
   std::optional<cv::Rect> predictWindow(const Ellipse& predicted, cv::Size frame) const;
   // The centre's move a frame between the last two rings of the track, 0 without two.
   double lastMove() const;
+  // True when the last two rings grew by at most steadyScaleChange a frame.
+  bool steady() const;
   // True when semi-axis `a` is within maxSizeChange of the prediction's.
   bool sizeAgrees(double a, double predictedA) const;
   bool searchProfile(const cv::Mat& frame, const Ellipse& predicted, Detection* result);

@@ -74,6 +74,34 @@ TEST_CASE("with missesBeforeFullSearch 0 the frame the ring jumps in is searched
   CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
 }
 
+TEST_CASE("a track growing fast is searched in full in the frame its prediction misses") {
+  // A camera of few frames a second on a fast approach: the ring a third larger each frame.
+  auto jumpAfterFastGrowth = [](const dockring::TrackingOptions& o) {
+    dockring::RingTracker tracker({}, o);
+    Ellipse ring{200, 200, 30, 24, 0.3};
+    for (int i = 0; i < 3; ++i) {
+      REQUIRE(tracker.track(ringFrame(ring)).ellipses.size() == 1);
+      ring.a *= 1.3;
+      ring.b *= 1.3;
+    }
+    ring.x = 450;
+    ring.y = 300;
+    const auto d = tracker.track(ringFrame(ring));
+    const bool found =
+        d.ellipses.size() == 1 && dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95;
+    return std::make_pair(found, tracker.answeredBy());
+  };
+  const auto [found, search] = jumpAfterFastGrowth({});
+  CHECK(found);
+  CHECK(search == TrackSearch::Full);
+  // A steady track (here: any growth counted steady) waits a frame for the full search.
+  dockring::TrackingOptions patient;
+  patient.steadyScaleChange = 2.0;
+  const auto [waitedFound, waitedSearch] = jumpAfterFastGrowth(patient);
+  CHECK_FALSE(waitedFound);
+  CHECK(waitedSearch != TrackSearch::Full);
+}
+
 TEST_CASE(
     "a refresh frame whose full search misses a confirmed track is answered along the normals") {
   dockring::TrackingOptions o;
@@ -281,6 +309,9 @@ TEST_CASE("TrackingOptions::Check names bad fields") {
   o = {};
   o.missesBeforeFullSearch = -1;
   CHECK(o.Check().find("misses_before_full_search") != std::string::npos);
+  o = {};
+  o.steadyScaleChange = 0.9;
+  CHECK(o.Check().find("steady_scale_change") != std::string::npos);
   o = {};
   o.minWindowSupport = 1.5;
   CHECK(o.Check().find("min_window_support") != std::string::npos);
