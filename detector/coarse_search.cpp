@@ -95,12 +95,7 @@ bool EllipseDetector::quickLook(const cv::Mat& image, const cv::Mat& frame, int 
   }
   auto t = Clock::now();
   // From the reduced frame where there is one: a quarter of the pixels to read again.
-  if (f > 1) {
-    cv::resize(frame, quickReduced_, cv::Size(frame.cols / 2, frame.rows / 2), 0, 0,
-               cv::INTER_AREA);
-  } else {
-    reduceToGray(image, 2, &quickReduced_);
-  }
+  reduceToGray(f > 1 ? frame : image, 2, &quickReduced_);
   const double resizeMs = msSince(t);
   quickDetector_->detect(quickReduced_, DetectMode::Ring, out);
   out->ms.edges += resizeMs;
@@ -125,7 +120,7 @@ int EllipseDetector::detectReduced(const cv::Mat& image, int f, Detection* out) 
       coarseDetector_ = std::make_unique<EllipseDetector>(reduced);
     }
     // Averaging f x f blocks: the reduced frame is also less noisy.
-    reduceToGray(image, f, &reduced_);
+    reduceToGray(image, f, &reduced_, &reductionScratch_);
     frame = &reduced_;
   }
   const double resizeMs = msSince(t);

@@ -261,6 +261,7 @@ class EllipseDetector {
   // The coarse path: the reduced frame, its own detector (coarse off), the full-resolution refit;
   // the quick look's frame and detector (the first look alone).
   cv::Mat reduced_, quickReduced_;
+  cv::Mat reductionScratch_;  // reduceToGray's halves on the way to reduced_
   std::unique_ptr<EllipseDetector> coarseDetector_, quickDetector_;
   DetectedEllipse quickRing_;  // the quick look's ring, refitted at full resolution
   int lastReduction_ = 1;

@@ -67,22 +67,44 @@ void halveBgrToGray(const cv::Mat& image, cv::Mat* out) {
   }
 }
 
+// `image` averaged over f x f blocks by cv::resize, the rows and columns past the last whole
+// block left out: the scale stays exactly f (which the coarse path maps back by) and cv::resize
+// takes its integer-factor path.
+void averageBlocks(const cv::Mat& image, int f, cv::Mat* out) {
+  const cv::Size size(image.cols / f, image.rows / f);
+  cv::resize(image(cv::Rect(0, 0, size.width * f, size.height * f)), *out, size, 0, 0,
+             cv::INTER_AREA);
+}
+
 }  // namespace
 
-void reduceToGray(const cv::Mat& image, int f, cv::Mat* out) {
+void reduceToGray(const cv::Mat& image, int f, cv::Mat* out, cv::Mat* scratch) {
   const cv::Size size(image.cols / f, image.rows / f);
-  if (image.type() != CV_8UC3 || f < 2) {
-    cv::resize(image, *out, size, 0, 0, cv::INTER_AREA);
-    return;
-  }
-  if (f == 2) {
+  if (image.type() == CV_8UC3 && f == 2) {
     out->create(size, CV_8UC1);
     halveBgrToGray(image, out);
     return;
   }
-  cv::Mat half(image.rows / 2, image.cols / 2, CV_8UC1);
-  halveBgrToGray(image, &half);
-  cv::resize(half, *out, size, 0, 0, cv::INTER_AREA);
+  cv::Mat ownScratch, deeper;
+  cv::Mat* halves[2] = {scratch ? scratch : &ownScratch, &deeper};
+  int next = 0;
+  const cv::Mat* current = &image;
+  if (image.type() == CV_8UC3 && f > 2) {
+    halves[0]->create(image.rows / 2, image.cols / 2, CV_8UC1);
+    halveBgrToGray(image, halves[0]);
+    current = halves[0];
+    next = 1;
+    f /= 2;
+  }
+  // cv::resize averages 2 x 2 blocks with vector code but larger ones a pixel at a time: at 12 MP
+  // a 4 x 4 average took 3.6 ms, two halvings 0.6 ms (medians of 15, one thread).
+  while (f > 2 && f % 2 == 0) {
+    averageBlocks(*current, 2, halves[next]);
+    current = halves[next];
+    next ^= 1;
+    f /= 2;
+  }
+  averageBlocks(*current, f, out);
 }
 
 }  // namespace dockring

@@ -62,4 +62,40 @@ TEST_CASE("other images are averaged and keep their type", "[gray_reduction]") {
   CHECK(out.size() == cv::Size(200, 150));
 }
 
+TEST_CASE("larger factors, reached by halving, stay within a grey level of one average",
+          "[gray_reduction]") {
+  cv::RNG rng(11);
+  // Sizes both factors divide, so that one cv::resize averages whole 4 x 4 or 8 x 8 blocks.
+  cv::Mat mono(600, 1000, CV_8UC1), bgr(600, 1000, CV_8UC3), deep(600, 1000, CV_16UC1);
+  rng.fill(mono, cv::RNG::UNIFORM, 0, 256);
+  rng.fill(bgr, cv::RNG::UNIFORM, 0, 256);
+  rng.fill(deep, cv::RNG::UNIFORM, 0, 65536);
+  cv::Mat out, expected, scratch;
+  for (int f : {4, 8}) {
+    const cv::Size size(1000 / f, 600 / f);
+    reduceToGray(mono, f, &out, &scratch);
+    cv::resize(mono, expected, size, 0, 0, cv::INTER_AREA);
+    REQUIRE(out.size() == size);
+    CHECK(maxDifference(out, expected) <= 1);
+    reduceToGray(bgr, f, &out, &scratch);
+    REQUIRE(out.size() == size);
+    CHECK(out.type() == CV_8UC1);
+    CHECK(maxDifference(out, openCvGray(bgr, f)) <= 1);
+    reduceToGray(deep, f, &out);
+    cv::resize(deep, expected, size, 0, 0, cv::INTER_AREA);
+    CHECK(out.type() == CV_16UC1);
+    CHECK(maxDifference(out, expected) <= 1);
+  }
+  // Where f does not divide the size, the blocks keep f x f pixels and the rows and columns past
+  // the last whole block are left out: pixel (x, y) of the reduction still averages the block
+  // at (f x, f y), which the coarse path maps back by f.
+  cv::Mat ramp(603, 1003, CV_8UC1);
+  for (int y = 0; y < ramp.rows; ++y) {
+    for (int x = 0; x < ramp.cols; ++x) ramp.at<uchar>(y, x) = static_cast<uchar>(x / 4);
+  }
+  reduceToGray(ramp, 4, &out, &scratch);
+  REQUIRE(out.size() == cv::Size(250, 150));
+  for (int x : {0, 100, 249}) CHECK(out.at<uchar>(75, x) == x);
+}
+
 }  // namespace dockring
