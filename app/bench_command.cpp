@@ -37,6 +37,7 @@ bool loadFrames(const BenchArgs& args, std::vector<cv::Mat>* frames,
     }
     o.frames = args.synthFrames;
     o.negatives = args.synthFrames / 6;
+    o.joltEvery = args.joltEvery;
     const SynthSequence sequence(o);
     for (int i = 0; i < sequence.size(); ++i) {
       SynthFrame f = sequence.frame(i);

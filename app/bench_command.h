@@ -11,6 +11,7 @@ namespace dockring {
 struct BenchArgs {
   std::vector<std::string> images;  // images to time, or:
   int synthFrames = 0;              // this many synth frames per size
+  int joltEvery = 0;                // synth: a camera jolt every this many frames (0: none)
   std::vector<std::string> sizes;   // WxH of the synth frames
   int repetitions = 5;
   bool all = false;      // time the all-ellipses mode

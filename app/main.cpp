@@ -180,6 +180,11 @@ int main(int argc, char** argv) {
   synth->add_option("--size", synthSize, "Frame size WxH");
   synth->add_option("--negatives", synthArgs.approach.negatives, "Frames without the ring")
       ->check(CLI::NonNegativeNumber);
+  synth
+      ->add_option("--jolt-every", synthArgs.approach.joltEvery,
+                   "Every Nth frame the view jumps for that frame alone, the ring by its own "
+                   "radius (a camera jolt)")
+      ->check(CLI::NonNegativeNumber);
   synth->add_option("--mp4", synthArgs.mp4, "Also write the sequence as an H.264 MP4");
   synth
       ->add_option("--distortion", synthArgs.approach.distortion,
@@ -217,6 +222,10 @@ int main(int argc, char** argv) {
                    "in as many stripes); 1 compares the algorithms")
       ->check(CLI::Range(1, 64));
   bench->add_flag("--track", benchArgs.track, "Also time the tracker, frames in order as a video");
+  bench
+      ->add_option("--jolt-every", benchArgs.joltEvery,
+                   "Synth frames: every Nth frame the view jumps for that frame alone (a jolt)")
+      ->check(CLI::NonNegativeNumber);
   bench->add_flag("--pose", benchArgs.pose,
                   "Also time the ring's pose with the synth camera (--synth frames only)");
   bench->add_option("--config", benchArgs.config, "JSON file of detector options");

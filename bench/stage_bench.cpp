@@ -264,8 +264,8 @@ std::string benchMarkdown(const std::vector<SizeSummary>& summary, const BenchOp
       const double n = std::max(1, s.frames);
       std::snprintf(buf, sizeof buf,
                     "tracking's last search of a frame: along the normals %.1f %%, a window "
-                    "%.1f %%, the full frame %.1f %%\n",
-                    100.0 * s.searches[2] / n, 100.0 * s.searches[1] / n,
+                    "%.1f %%, a quick look %.1f %%, the full frame %.1f %%\n",
+                    100.0 * s.searches[2] / n, 100.0 * s.searches[1] / n, 100.0 * s.searches[3] / n,
                     100.0 * s.searches[0] / n);
       md << buf;
     }
@@ -316,8 +316,10 @@ nlohmann::ordered_json benchJson(const std::vector<SizeSummary>& summary, const 
     }
     if (s.mean.count("tracked")) {
       e["full_over_tracking"] = s.mean.at("total") / s.mean.at("tracked");
-      e["tracking_searches"] = {
-          {"profile", s.searches[2]}, {"window", s.searches[1]}, {"full", s.searches[0]}};
+      e["tracking_searches"] = {{"profile", s.searches[2]},
+                                {"window", s.searches[1]},
+                                {"quick", s.searches[3]},
+                                {"full", s.searches[0]}};
     }
     if (s.full.positives > 0) {
       e["found_percent"] = {{"full", s.full.rate()}};

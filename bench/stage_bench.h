@@ -54,8 +54,8 @@ struct SizeSummary {
   cv::Size size;  // 0x0: all frames together
   int frames = 0;
   std::map<std::string, double> mean, p95;
-  FoundCounts full, tracked;                // positives == 0: no truth known
-  std::array<int, 3> searches = {0, 0, 0};  // frames by the tracker's last search (TrackSearch)
+  FoundCounts full, tracked;                   // positives == 0: no truth known
+  std::array<int, 4> searches = {0, 0, 0, 0};  // frames by the tracker's last search (TrackSearch)
 };
 
 // True when EDCircles was compiled in (OpenCV contrib's ximgproc found).

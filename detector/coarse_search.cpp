@@ -1,6 +1,7 @@
 // EllipseDetector's coarse-to-fine path for large frames (CoarseOptions).
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
@@ -109,20 +110,53 @@ bool EllipseDetector::quickLook(const cv::Mat& image, const cv::Mat& frame, int 
   return confirmed;
 }
 
+const cv::Mat& EllipseDetector::reducedFrame(const cv::Mat& image, int f) {
+  if (f == 1) return image;
+  // Averaging f x f blocks: the reduced frame is also less noisy.
+  reduceToGray(image, f, &reduced_, &reductionScratch_);
+  return reduced_;
+}
+
+bool EllipseDetector::detectQuick(const cv::Mat& image, Detection* out) {
+  const auto start = Clock::now();
+  out->ellipses.clear();
+  out->ms = {};
+  candidates_.clear();
+  arcs_.points.clear();
+  arcs_.arcs.clear();
+  firstLookInDoubt_ = false;
+  if (image.empty() || image.rows < 8 || image.cols < 8) return false;
+  if (const std::string reason = oversizeReason(image.size()); !reason.empty()) {
+    throw std::length_error("frame too large (" + reason + ")");
+  }
+  const int quickPixels = options_.coarse.quickLookPixels;
+  const int f = reductionFactor(image.size(), options_.coarse.maxPixels);
+  const double pixels = static_cast<double>(image.cols / f) * (image.rows / f);
+  if (!options_.coarse.enabled || quickPixels <= 0 || pixels <= quickPixels) return false;
+  const cv::Mat& frame = reducedFrame(image, f);
+  const double resizeMs = msSince(start);
+  const bool stands = quickLook(image, frame, f, out);
+  out->ms.edges += resizeMs;
+  out->ellipses.clear();
+  if (stands) {
+    out->ellipses.push_back(quickRing_);
+    arcs_.points = coarseProfile_.arcs.points;
+    arcs_.arcs = coarseProfile_.arcs.arcs;
+    lastReduction_ = 2 * f;
+  }
+  out->ms.total = msSince(start);
+  return stands;
+}
+
 int EllipseDetector::detectReduced(const cv::Mat& image, int f, Detection* out) {
   const auto t = Clock::now();
   // At f 1 there is no reduced frame: the quick look alone, the direct path after it.
-  const cv::Mat* frame = &image;
-  if (f > 1) {
-    if (!coarseDetector_) {
-      DetectorOptions reduced = options_;
-      reduced.coarse.enabled = false;
-      coarseDetector_ = std::make_unique<EllipseDetector>(reduced);
-    }
-    // Averaging f x f blocks: the reduced frame is also less noisy.
-    reduceToGray(image, f, &reduced_, &reductionScratch_);
-    frame = &reduced_;
+  if (f > 1 && !coarseDetector_) {
+    DetectorOptions reduced = options_;
+    reduced.coarse.enabled = false;
+    coarseDetector_ = std::make_unique<EllipseDetector>(reduced);
   }
+  const cv::Mat* frame = &reducedFrame(image, f);
   const double resizeMs = msSince(t);
   Detection& result = *out;
   StageTimes quickMs;

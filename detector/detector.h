@@ -175,6 +175,12 @@ class EllipseDetector {
   // size a call allocates nothing (tests/detector/allocation_test.cpp counts).
   void detect(const cv::Mat& image, DetectMode mode, Detection* out);
 
+  // Ring mode's quick look alone (CoarseOptions::quickLookPixels): the frame's ring where the
+  // quick look finds one that stands, refitted at full resolution, else none; frames too small
+  // for a quick look give none. A subset of what detect() answers, at a fraction of its cost on
+  // a frame without a ring: a tracker's look over the whole frame. True when it found the ring.
+  bool detectQuick(const cv::Mat& image, Detection* out);
+
   // The intermediate results of the last detect(), for drawing and tests.
   const EdgeMap& edges() const { return edges_; }
   const ArcSet& arcs() const { return arcs_; }
@@ -220,6 +226,8 @@ class EllipseDetector {
   // Ring mode on `image` reduced by `f` (after a quick look at 2f, where CoarseOptions asks for
   // one) into `out`; returns the reduction of the answer: 2f when the quick look's stood.
   int detectReduced(const cv::Mat& image, int f, Detection* out);
+  // `image` reduced by f (itself at f 1) into reduced_.
+  const cv::Mat& reducedFrame(const cv::Mat& image, int f);
   // The quick look (CoarseOptions) at `frame`, which is `image` reduced by `f` (f 1: `image`
   // itself), into `out`; true when its ring stands, confirmed and refitted into quickRing_.
   bool quickLook(const cv::Mat& image, const cv::Mat& frame, int f, Detection* out);

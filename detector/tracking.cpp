@@ -130,6 +130,8 @@ const char* trackSearchName(TrackSearch search) {
       return "window";
     case TrackSearch::Profile:
       return "profile";
+    case TrackSearch::Quick:
+      return "quick";
     case TrackSearch::Full:
       break;
   }
@@ -225,6 +227,12 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
   }
   const bool waitForFull =
       predicted && !refresh && missed_ < options_.missesBeforeFullSearch && steady();
+  if (!found && waitForFull && options_.quickLookWhileWaiting) {
+    answeredBy_ = TrackSearch::Quick;
+    const StageTimes spent = result.ms;
+    found = detector_.detectQuick(frame, &result);
+    addStageTimes(spent, &result.ms);
+  }
   if (!found && !waitForFull) {
     answeredBy_ = TrackSearch::Full;
     sinceFullSearch_ = 0;
@@ -242,7 +250,12 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
   result.ms.total = std::max(
       result.ms.total,
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  if (!result.ellipses.empty()) {
+  if (!result.ellipses.empty() && answeredBy_ == TrackSearch::Quick) {
+    // Found by the quick look, out of the prediction's reach: a jolt throws the view for a
+    // frame and it comes back, so the track's motion goes on from its last ring, as over a
+    // missed frame (a view that stays thrown is found by the next frame's full search).
+    ++missed_;
+  } else if (!result.ellipses.empty()) {
     // Found about a coasting track's prediction: the track goes on. Found by the full search
     // after misses: the same track when it lies where the track could have gone, else a new
     // one, to be confirmed by the next frame.

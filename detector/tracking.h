@@ -65,6 +65,11 @@ struct TrackingOptions {
   // a frame over twelve frames of the whole approach, against 5-11 % over sixty) has left the
   // prediction's reach when both searches miss it, so the full frame is searched at once.
   double steadyScaleChange = 1.15;
+  // While it waits, the whole frame gets the detector's quick look (the half-scale first look
+  // whose ring stands only in full view and confirmed at full resolution): a ring the camera's
+  // jolt threw out of the prediction's reach is found in that frame, at a fraction of the full
+  // search's cost on a frame without the ring.
+  bool quickLookWhileWaiting = true;
   // The search along the normals, its wide first search a sample every 6 px (the final every 3):
   // a tracked frame's cost is mostly that search's long profiles (7-9 % cheaper frames, the same
   // answers on the bench's sequences).
@@ -84,9 +89,10 @@ enum class TrackSearch {
   Full,     // the whole frame
   Window,   // detection in the predicted window
   Profile,  // along the predicted ellipse's normals
+  Quick,    // the detector's quick look over the whole frame (EllipseDetector::detectQuick)
 };
 
-// "full", "window" or "profile", as the detections lines name the search.
+// "full", "window", "profile" or "quick", as the detections lines name the search.
 const char* trackSearchName(TrackSearch search);
 
 class RingTracker {
@@ -110,7 +116,9 @@ class RingTracker {
   const cv::Rect& lastWindow() const { return window_; }
   TrackSearch answeredBy() const { return answeredBy_; }
   // True when the answer came from the prediction: the window or the normals.
-  bool answeredFromWindow() const { return answeredBy_ != TrackSearch::Full; }
+  bool answeredFromWindow() const {
+    return answeredBy_ == TrackSearch::Window || answeredBy_ == TrackSearch::Profile;
+  }
 
   // The arcs behind the last answer, in full-frame coordinates once shifted by arcsOffset(): the
   // detector's arcs, or the points found along the normals as four arcs, one per quarter.

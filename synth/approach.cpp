@@ -33,6 +33,23 @@ struct Wander {
     return norm > 0 ? v / norm : 0.0;
   }
 };
+// Displaces pose `p` sideways at its depth so that its centre's image moves by `pixels`, in
+// the first of four directions from `angle` that keeps the centre 10 % inside the frame.
+void jolt(double pixels, double angle, int width, int height, ApproachPose* p) {
+  const double z = p->centre.z();
+  for (int turn = 0; turn < 4; ++turn) {
+    const double t = angle + turn * M_PI / 2;
+    const Eigen::Vector3d moved =
+        p->centre + Eigen::Vector3d(std::cos(t), std::sin(t), 0) * (pixels * z / p->focalPx);
+    const double x = p->focalPx * moved.x() / z + (width - 1) / 2.0;
+    const double y = p->focalPx * moved.y() / z + (height - 1) / 2.0;
+    if (x > 0.1 * width && x < 0.9 * width && y > 0.1 * height && y < 0.9 * height) {
+      p->centre = moved;
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<ApproachPose> planApproach(const ApproachOptions& o) {
@@ -69,6 +86,13 @@ std::vector<ApproachPose> planApproach(const ApproachOptions& o) {
     u0 = Eigen::AngleAxisd(p.rollDeg * kDeg, normal) * u0;
     p.axisU = u0;
     p.axisV = normal.cross(u0);
+  }
+  // Jolts from their own generator: the approach itself is the same with them as without.
+  std::mt19937 joltRng(o.seed * 7919u + 17u);
+  for (int i = o.joltEvery - 1; o.joltEvery > 0 && i < o.frames; i += o.joltEvery) {
+    ApproachPose& p = poses[i];
+    jolt(o.joltShare * p.focalPx * o.ringRadius / p.centre.z(), 2 * M_PI * u(joltRng), o.width,
+         o.height, &p);
   }
   // Negatives: the camera looks away from the ring, evenly spread over the sequence.
   for (int k = 0; k < std::min(o.negatives, o.frames); ++k) {

@@ -22,6 +22,12 @@ struct ApproachOptions {
   double farDiameterPx = 15;  // inner ring diameter at the start of the approach
   double nearFill = 0.85;     // inner ring diameter at the end, as a share of the image height
   double maxTiltDeg = 60;     // largest angle between the ring's axis and the line of sight
+  // Camera jolts (a thruster firing, a contact's shake): every joltEvery-th frame (0: none) the
+  // view jumps for that frame alone, the ring's centre displaced in the image by joltShare of
+  // its apparent inner radius (f r / z) in a random direction that keeps it in the frame, and
+  // back on its course the next frame. The truth follows the jolt.
+  int joltEvery = 0;
+  double joltShare = 1.0;
   // Lens distortion the frames are rendered through, OpenCV's order (k1, k2[, p1, p2[, k3]]);
   // empty: an ideal pinhole. The pose truth stays exact; the truth ellipse becomes the ellipse
   // fitted to the distorted boundary.

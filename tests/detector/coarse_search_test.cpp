@@ -117,6 +117,36 @@ TEST_CASE("1280x720: the quick look's ring at half scale stands; in doubt, the d
   CHECK(centreError(s, small) < 0.5);
 }
 
+TEST_CASE("detectQuick answers what detect() answers where the quick look stands, else nothing",
+          "[coarse]") {
+  const Ellipse truth{640.2, 360.7, 150.0, 100.0, 0.2};
+  const cv::Mat frame = test::ringScene({1280, 720}, truth, 2.0, 3);
+  EllipseDetector quick, full;
+  Detection q;
+  REQUIRE(quick.detectQuick(frame, &q));
+  const Detection d = full.detect(frame, DetectMode::Ring);
+  REQUIRE(q.ellipses.size() == 1);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(q.ellipses[0].ellipse.x == d.ellipses[0].ellipse.x);
+  CHECK(q.ellipses[0].ellipse.a == d.ellipses[0].ellipse.a);
+  CHECK(quick.lastReduction() == 2);
+  CHECK(q.ms.total > 0);
+  // The small ring in darkness, which only the direct path's second look takes: nothing.
+  const cv::Mat dark = test::ringScene({1280, 720}, {400.0, 300.0, 20.0, 16.0, 0.0}, 1.0, 5);
+  CHECK_FALSE(quick.detectQuick(dark, &q));
+  CHECK(q.ellipses.empty());
+  // A 12 MP frame: the quick look at a quarter scale.
+  const Ellipse big{2048.3, 1500.6, 400.0, 300.0, 0.4};
+  REQUIRE(quick.detectQuick(test::ringScene({4096, 3000}, big, 2.0, 3), &q));
+  CHECK(quick.lastReduction() == 4);
+  CHECK(centreError(q, big) < 0.3);
+  // A frame too small for a quick look (320x240 is under coarse.quick_look_pixels): nothing.
+  const Ellipse tiny{160.0, 120.0, 50.0, 40.0, 0.0};
+  CHECK_FALSE(quick.detectQuick(test::ringScene({320, 240}, tiny, 2.0, 3), &q));
+  CHECK(full.detect(test::ringScene({320, 240}, tiny, 2.0, 3), DetectMode::Ring).ellipses.size() ==
+        1);
+}
+
 TEST_CASE("frames within coarse.max_pixels and no quick look take the direct path", "[coarse]") {
   const Ellipse truth{640.2, 480.7, 150.0, 100.0, 0.2};
   const cv::Mat frame = test::ringScene({1280, 960}, truth, 2.0, 3);

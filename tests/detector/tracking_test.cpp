@@ -1,4 +1,5 @@
 #include <cmath>
+#include <tuple>
 
 #include <catch2/catch.hpp>
 
@@ -31,14 +32,17 @@ TEST_CASE(
     ring.b *= 1.03;
   }
   // The ring jumps across the frame: nothing backs the prediction, so no window is tried and
-  // that frame has no answer (missesBeforeFullSearch); the next frame's full search finds it.
+  // the full search waits a frame (missesBeforeFullSearch); the quick look over the whole frame
+  // finds it meanwhile. The track's motion goes on from its last ring, so where the ring stays
+  // the next frame's full search finds it.
   tracker.track(ringFrame(ring));
   ring.x = 480;
   ring.y = 330;
   auto d = tracker.track(ringFrame(ring));
-  CHECK(d.ellipses.empty());
-  CHECK(tracker.answeredBy() == TrackSearch::Profile);
+  CHECK(tracker.answeredBy() == TrackSearch::Quick);
   CHECK(tracker.lastWindow().area() == 0);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
   d = tracker.track(ringFrame(ring));
   CHECK(tracker.answeredBy() == TrackSearch::Full);
   REQUIRE(d.ellipses.size() == 1);
@@ -57,6 +61,44 @@ TEST_CASE(
   d = tracker.track(ringFrame(ring));
   CHECK(tracker.answeredBy() == TrackSearch::Full);
   REQUIRE(d.ellipses.size() == 1);
+}
+
+TEST_CASE(
+    "a jolt that throws the view for one frame is found by the quick look, and the track goes on") {
+  auto jolted = [](const dockring::TrackingOptions& o) {
+    dockring::RingTracker tracker({}, o);
+    // Large enough for the quick look at half scale to take it (not a small ring in doubt).
+    Ellipse ring{220, 220, 70, 56, 0.3};
+    for (int i = 0; i < 4; ++i) {
+      tracker.track(ringFrame(ring));
+      ring.x += 6;
+    }
+    REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
+    Ellipse thrown = ring;  // the jolt: the ring 100 px (more than its radius) off its course
+    thrown.x += 90;
+    thrown.y += 45;
+    const auto d = tracker.track(ringFrame(thrown));
+    const bool found =
+        d.ellipses.size() == 1 && dockring::ellipseIoU(d.ellipses[0].ellipse, thrown) > 0.95;
+    const TrackSearch search = tracker.answeredBy();
+    ring.x += 6;  // back on its course
+    const auto after = tracker.track(ringFrame(ring));
+    const bool back =
+        after.ellipses.size() == 1 && dockring::ellipseIoU(after.ellipses[0].ellipse, ring) > 0.95;
+    return std::make_tuple(found, search, back, tracker.answeredBy());
+  };
+  const auto [found, search, back, searchAfter] = jolted({});
+  CHECK(found);
+  CHECK(search == TrackSearch::Quick);
+  CHECK(back);
+  CHECK(searchAfter == TrackSearch::Profile);
+  // Without the quick look the jolted frame has no answer.
+  dockring::TrackingOptions without;
+  without.quickLookWhileWaiting = false;
+  const auto [foundWithout, searchWithout, backWithout, afterWithout] = jolted(without);
+  CHECK_FALSE(foundWithout);
+  CHECK(searchWithout == TrackSearch::Profile);
+  CHECK(backWithout);
 }
 
 TEST_CASE("with missesBeforeFullSearch 0 the frame the ring jumps in is searched in full") {
@@ -94,9 +136,11 @@ TEST_CASE("a track growing fast is searched in full in the frame its prediction 
   const auto [found, search] = jumpAfterFastGrowth({});
   CHECK(found);
   CHECK(search == TrackSearch::Full);
-  // A steady track (here: any growth counted steady) waits a frame for the full search.
+  // A steady track (here: any growth counted steady) waits a frame for the full search (the
+  // quick look, which may find a ring this large meanwhile, off).
   dockring::TrackingOptions patient;
   patient.steadyScaleChange = 2.0;
+  patient.quickLookWhileWaiting = false;
   const auto [waitedFound, waitedSearch] = jumpAfterFastGrowth(patient);
   CHECK_FALSE(waitedFound);
   CHECK(waitedSearch != TrackSearch::Full);
@@ -141,10 +185,11 @@ TEST_CASE("a confirmed track coasts over a missed frame along the normals") {
   const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(70));
   for (int i = 0; i < 3; ++i) tracker.track(ringFrame(ring));
   REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
-  // One frame without the ring: no answer, and neither the window nor the full frame searched.
+  // One frame without the ring: no answer, and neither the window nor the full frame searched
+  // (the quick look over the frame found nothing).
   auto d = tracker.track(blank);
   CHECK(d.ellipses.empty());
-  CHECK(tracker.answeredBy() == TrackSearch::Profile);
+  CHECK(tracker.answeredBy() == TrackSearch::Quick);
   CHECK(tracker.lastWindow().area() == 0);
   // Back where it was: the search along the normals finds it and the track goes on.
   d = tracker.track(ringFrame(ring));
@@ -194,6 +239,7 @@ TEST_CASE("the window reaches as far again as the ring's last move") {
   for (const double share : {0.0, 1.0}) {
     dockring::TrackingOptions options;
     options.windowMoveShare = share;
+    options.quickLookWhileWaiting = false;  // the window's reach alone
     dockring::RingTracker tracker({}, options);
     Ellipse ring{300, 500, 20, 17, 0.2};
     for (int i = 0; i < 3; ++i, ring.x += 50)

@@ -54,3 +54,29 @@ TEST_CASE("negatives are spread over the sequence and deterministic per seed") {
   o.seed = 2;
   CHECK(dockring::planApproach(o)[5].centre != a[5].centre);
 }
+
+TEST_CASE("a jolt moves the ring by its apparent radius for one frame, in the frame") {
+  dockring::ApproachOptions o;
+  o.frames = 40;
+  const auto steady = dockring::planApproach(o);
+  o.joltEvery = 5;
+  const auto jolted = dockring::planApproach(o);
+  for (int i = 0; i < o.frames; ++i) {
+    if (i % 5 != 4) {
+      CHECK(jolted[i].centre == steady[i].centre);
+      continue;
+    }
+    const Eigen::Vector3d from = steady[i].centre, to = jolted[i].centre;
+    CHECK(to.z() == from.z());
+    // The centre's image moves by f r / z: the ring's own apparent radius.
+    const double moved = steady[i].focalPx * (to - from).head<2>().norm() / from.z();
+    CHECK(moved == Approx(steady[i].focalPx * o.ringRadius / from.z()).epsilon(1e-9));
+    // ... and stays well inside the frame.
+    const double x = steady[i].focalPx * to.x() / to.z() + (o.width - 1) / 2.0;
+    const double y = steady[i].focalPx * to.y() / to.z() + (o.height - 1) / 2.0;
+    CHECK(x > 0.1 * o.width);
+    CHECK(x < 0.9 * o.width);
+    CHECK(y > 0.1 * o.height);
+    CHECK(y < 0.9 * o.height);
+  }
+}
