@@ -29,6 +29,14 @@ Detection foundAt(EllipseDetector* detector, const cv::Mat& frame, const Ellipse
   return d;
 }
 
+// Both answers are one ring, the same to the last bit.
+void checkSameRing(const Detection& a, const Detection& b) {
+  REQUIRE(a.ellipses.size() == 1);
+  REQUIRE(b.ellipses.size() == 1);
+  CHECK(a.ellipses[0].ellipse.x == b.ellipses[0].ellipse.x);
+  CHECK(a.ellipses[0].ellipse.a == b.ellipses[0].ellipse.a);
+}
+
 DetectorOptions coarseOff() {
   DetectorOptions o;
   o.coarse.enabled = false;
@@ -124,11 +132,7 @@ TEST_CASE("detectQuick answers what detect() answers where the quick look stands
   EllipseDetector quick, full;
   Detection q;
   REQUIRE(quick.detectQuick(frame, &q));
-  const Detection d = full.detect(frame, DetectMode::Ring);
-  REQUIRE(q.ellipses.size() == 1);
-  REQUIRE(d.ellipses.size() == 1);
-  CHECK(q.ellipses[0].ellipse.x == d.ellipses[0].ellipse.x);
-  CHECK(q.ellipses[0].ellipse.a == d.ellipses[0].ellipse.a);
+  checkSameRing(q, full.detect(frame, DetectMode::Ring));
   CHECK(quick.lastReduction() == 2);
   CHECK(q.ms.total > 0);
   // The small ring in darkness, which only the direct path's second look takes: nothing.
@@ -153,12 +157,7 @@ TEST_CASE("frames within coarse.max_pixels and no quick look take the direct pat
   DetectorOptions noQuick;
   noQuick.coarse.quickLookPixels = 0;
   EllipseDetector coarse(noQuick), direct(coarseOff());
-  const Detection c = coarse.detect(frame, DetectMode::Ring);
-  const Detection d = direct.detect(frame, DetectMode::Ring);
-  REQUIRE(c.ellipses.size() == 1);
-  REQUIRE(d.ellipses.size() == 1);
-  CHECK(c.ellipses[0].ellipse.x == d.ellipses[0].ellipse.x);
-  CHECK(c.ellipses[0].ellipse.a == d.ellipses[0].ellipse.a);
+  checkSameRing(coarse.detect(frame, DetectMode::Ring), direct.detect(frame, DetectMode::Ring));
   CHECK(coarse.lastReduction() == 1);
   DetectorOptions bad;
   bad.coarse.maxPixels = 10;
