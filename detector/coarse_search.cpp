@@ -1,7 +1,6 @@
 // EllipseDetector's coarse-to-fine path for large frames (CoarseOptions).
 #include <chrono>
 #include <cmath>
-#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
@@ -110,6 +109,11 @@ bool EllipseDetector::quickLook(const cv::Mat& image, const cv::Mat& frame, int 
   return confirmed;
 }
 
+bool EllipseDetector::quickLookFits(cv::Size size) const {
+  const int quickPixels = options_.coarse.quickLookPixels;
+  return quickPixels > 0 && static_cast<double>(size.width) * size.height > quickPixels;
+}
+
 const cv::Mat& EllipseDetector::reducedFrame(const cv::Mat& image, int f) {
   if (f == 1) return image;
   // Averaging f x f blocks: the reduced frame is also less noisy.
@@ -125,14 +129,9 @@ bool EllipseDetector::detectQuick(const cv::Mat& image, Detection* out) {
   arcs_.points.clear();
   arcs_.arcs.clear();
   firstLookInDoubt_ = false;
-  if (image.empty() || image.rows < 8 || image.cols < 8) return false;
-  if (const std::string reason = oversizeReason(image.size()); !reason.empty()) {
-    throw std::length_error("frame too large (" + reason + ")");
-  }
-  const int quickPixels = options_.coarse.quickLookPixels;
+  if (!detectable(image) || !options_.coarse.enabled) return false;
   const int f = reductionFactor(image.size(), options_.coarse.maxPixels);
-  const double pixels = static_cast<double>(image.cols / f) * (image.rows / f);
-  if (!options_.coarse.enabled || quickPixels <= 0 || pixels <= quickPixels) return false;
+  if (!quickLookFits({image.cols / f, image.rows / f})) return false;
   const cv::Mat& frame = reducedFrame(image, f);
   const double resizeMs = msSince(start);
   const bool stands = quickLook(image, frame, f, out);
@@ -160,8 +159,7 @@ int EllipseDetector::detectReduced(const cv::Mat& image, int f, Detection* out) 
   const double resizeMs = msSince(t);
   Detection& result = *out;
   StageTimes quickMs;
-  const int quickPixels = options_.coarse.quickLookPixels;
-  if (quickPixels > 0 && static_cast<double>(frame->cols) * frame->rows > quickPixels) {
+  if (quickLookFits(frame->size())) {
     const bool stands = quickLook(image, *frame, f, out);
     result.ms.edges += resizeMs;
     if (stands) return 2 * f;
@@ -183,10 +181,7 @@ bool EllipseDetector::detectCoarse(const cv::Mat& image, Detection* out) {
   if (!options_.coarse.enabled) return false;
   const int f = reductionFactor(image.size(), options_.coarse.maxPixels);
   // A frame small enough for neither a reduction nor a quick look: the direct path alone.
-  const int quickPixels = options_.coarse.quickLookPixels;
-  if (f == 1 && (quickPixels <= 0 || static_cast<double>(image.cols) * image.rows <= quickPixels)) {
-    return false;
-  }
+  if (f == 1 && !quickLookFits(image.size())) return false;
   const auto start = Clock::now();
   const int reduction = detectReduced(image, f, out);
   if (reduction == 1) return false;  // the quick look's ring did not stand: the direct path

@@ -148,10 +148,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   largestNearMiss_ = 0;
   lastReduction_ = 1;
   firstLookInDoubt_ = false;
-  if (image.empty() || image.rows < 8 || image.cols < 8) return;
-  if (const std::string reason = oversizeReason(image.size()); !reason.empty()) {
-    throw std::length_error("frame too large (" + reason + ")");
-  }
+  if (!detectable(image)) return;
   if (mode == DetectMode::Ring && detectCoarse(image, out)) return;
   mode_ = mode;
   ArcOptions arcOptions = options_.arcs;
@@ -228,6 +225,14 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   }
   result.ms.refine = msSince(t);
   result.ms.total = msSince(start);
+}
+
+bool EllipseDetector::detectable(const cv::Mat& image) {
+  if (image.empty() || image.rows < 8 || image.cols < 8) return false;
+  if (const std::string reason = oversizeReason(image.size()); !reason.empty()) {
+    throw std::length_error("frame too large (" + reason + ")");
+  }
+  return true;
 }
 
 void EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptions,

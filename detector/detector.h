@@ -228,6 +228,11 @@ class EllipseDetector {
   int detectReduced(const cv::Mat& image, int f, Detection* out);
   // `image` reduced by f (itself at f 1) into reduced_.
   const cv::Mat& reducedFrame(const cv::Mat& image, int f);
+  // Whether a (reduced) frame of `size` gets a quick look (CoarseOptions::quickLookPixels).
+  bool quickLookFits(cv::Size size) const;
+  // False for a frame too small to hold an ellipse (under 8x8); throws std::length_error for
+  // one above kMaxDetectPixels.
+  static bool detectable(const cv::Mat& image);
   // The quick look (CoarseOptions) at `frame`, which is `image` reduced by `f` (f 1: `image`
   // itself), into `out`; true when its ring stands, confirmed and refitted into quickRing_.
   bool quickLook(const cv::Mat& image, const cv::Mat& frame, int f, Detection* out);
