@@ -337,6 +337,8 @@ bool EllipseDetector::wholeSupported(const Ellipse& e, int count, DetectedEllips
 
 bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse* c) {
   const VisibleSupportOptions& vo = options_.visible;
+  const double bar = count == 2 ? vo.minSupportTwoArcs : vo.minSupport;
+  const double minVisible = e.a < vo.smallRing ? vo.minVisibleShareSmall : vo.minVisibleShare;
   const PerimeterSupport s =
       perimeterSupport(edges_, e, c->polarity, validation_, vo.minWholeSupport);
   c->support = s.support;
@@ -346,14 +348,18 @@ bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse
   }
   // Backed nearly all round: no gap to explain.
   if (s.support >= kNothingToExplain) return true;
+  // The part judged below keeps every backed sample and at least minVisible of the perimeter,
+  // so a candidate backed along less than bar * minVisible of it cannot pass (most candidates
+  // of a textured frame's second look lie just above minWholeSupport, and judging their gaps
+  // was most of its cost). The support itself stays whole: the refit and the near-miss
+  // test read it.
+  if (s.support * s.insideShare < bar * minVisible) return false;
   // Otherwise judged on the part in view: a long gap counts against the candidate unless an
   // occluder or the frame edge explains it (a crescent's or a partial circle's does not).
-  const double bar = count == 2 ? vo.minSupportTwoArcs : vo.minSupport;
   VisibleSupportOptions twoSided = vo;
   twoSided.oneSidedCrossing = false;
   VisibleSupport v =
       visibleSupport(edges_, e, c->polarity, validation_, twoSided, &sampleStates_, bar);
-  const double minVisible = e.a < vo.smallRing ? vo.minVisibleShareSmall : vo.minVisibleShare;
   auto passes = [&](const VisibleSupport& s) {
     return s.visibleShare >= minVisible && s.support >= bar && s.explainedGaps <= vo.maxGaps;
   };
