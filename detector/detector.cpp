@@ -270,6 +270,7 @@ void EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptio
 void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOptions,
                              const ArcOptions& arcOptions, StageTimes* ms, EdgePass pass) {
   auto t = Clock::now();
+  failedRefits_.clear();  // each look its own edge map
   switch (pass) {
     case EdgePass::Detect:
       detectEdges(image, edgeOptions, &edges_);
@@ -325,10 +326,17 @@ void EllipseDetector::select(Detection* result) {
   result->ms.validate += msSince(t);
 }
 
+double EllipseDetector::supportBar(int count) const {
+  if (mode_ == DetectMode::Ring && options_.visible.enabled) {
+    return count == 2 ? options_.visible.minSupportTwoArcs : options_.visible.minSupport;
+  }
+  return count == 2                  ? validation_.minSupportTwoArcs
+         : mode_ == DetectMode::Ring ? options_.selection.minSupportRing
+                                     : options_.selection.minSupportAll;
+}
+
 bool EllipseDetector::wholeSupported(const Ellipse& e, int count, DetectedEllipse* c) {
-  const double minSupport = count == 2                  ? validation_.minSupportTwoArcs
-                            : mode_ == DetectMode::Ring ? options_.selection.minSupportRing
-                                                        : options_.selection.minSupportAll;
+  const double minSupport = supportBar(count);
   const PerimeterSupport s = perimeterSupport(edges_, e, c->polarity, validation_, minSupport);
   c->support = s.support;
   c->tightSupport = s.tightSupport;
@@ -337,7 +345,7 @@ bool EllipseDetector::wholeSupported(const Ellipse& e, int count, DetectedEllips
 
 bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse* c) {
   const VisibleSupportOptions& vo = options_.visible;
-  const double bar = count == 2 ? vo.minSupportTwoArcs : vo.minSupport;
+  const double bar = supportBar(count);
   const double minVisible = e.a < vo.smallRing ? vo.minVisibleShareSmall : vo.minVisibleShare;
   const PerimeterSupport s =
       perimeterSupport(edges_, e, c->polarity, validation_, vo.minWholeSupport);
@@ -391,20 +399,36 @@ bool EllipseDetector::refitSupported(int count, DetectedEllipse* c) {
   const RefitOptions& ro = options_.refit;
   if (!ro.enabled || c->support < ro.minSupport) return false;
   if (ro.maxSemiAxis > 0 && c->ellipse.a > ro.maxSemiAxis) return false;
+  // A refit that failed against a bar fails against any higher one.
+  const FailedRefit start{c->ellipse, c->polarity, supportBar(count)};
+  for (const FailedRefit& f : failedRefits_) {
+    if (f.polarity == start.polarity && f.bar <= start.bar &&
+        perimeterOffset(f.start, start.start) <= ro.repeatTolerance) {
+      return false;
+    }
+  }
+  // What fails below for the ellipse alone, whichever group brought it, fails near it too.
+  auto failed = [&] {
+    failedRefits_.push_back(start);
+    return false;
+  };
   ValidationOptions wide = validation_;
   wide.supportRadius = ro.gatherRadius;
   Ellipse e = c->ellipse;
   for (int round = 0; round < ro.rounds; ++round) {
-    if (!fitToSupport(edges_, e, c->polarity, wide, &refinePoints_, &e)) return false;
-    if (e.b < options_.fit.minSemiAxis || e.b < options_.fit.minAxisRatio * e.a) return false;
+    if (!fitToSupport(edges_, e, c->polarity, wide, &refinePoints_, &e)) return failed();
+    if (e.b < options_.fit.minSemiAxis || e.b < options_.fit.minAxisRatio * e.a) return failed();
   }
+  // This group's arcs must lie on the refit; another group's may.
   c->arcScore = arcScore(arcs_.points, ranges_, e, validation_.inlierDistance);
   if (c->arcScore <= validation_.minArcScore) return false;
   // The refit makes a neat ellipse of any round outline: one that is the other polarity along
   // part of its perimeter (an arm's grey end against black space) is not a hatch's edge.
-  if (otherPolaritySupport(e, c->polarity) > ro.maxOtherPolarity) return false;
+  if (otherPolaritySupport(e, c->polarity) > ro.maxOtherPolarity) return failed();
   c->ellipse = e;
-  return options_.visible.enabled ? ringSupported(e, count, c) : wholeSupported(e, count, c);
+  const bool supported =
+      options_.visible.enabled ? ringSupported(e, count, c) : wholeSupported(e, count, c);
+  return supported || failed();
 }
 
 bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {

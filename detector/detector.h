@@ -209,6 +209,8 @@ class EllipseDetector {
   void select(Detection* result);
   // The support tests of a fitted group into `c`; true when it is supported: along the whole
   // perimeter (all mode), or on the part in view with its gaps explained (ring mode).
+  // The support a candidate of `count` arcs must reach in the detect() in progress.
+  double supportBar(int count) const;
   bool wholeSupported(const Ellipse& e, int count, DetectedEllipse* c);
   bool ringSupported(const Ellipse& e, int count, DetectedEllipse* c);
   // A candidate whose arcs gave a loose fit, refitted to the edges along its perimeter
@@ -264,6 +266,14 @@ class EllipseDetector {
   std::vector<std::pair<int, int>> ranges_;
   std::vector<DetectedEllipse> candidates_;
   std::vector<Eigen::Vector2d> refinePoints_;
+  // The look in progress's refits that failed for their ellipse alone (RefitOptions::
+  // repeatTolerance): where they started.
+  struct FailedRefit {
+    Ellipse start;
+    Polarity polarity;
+    double bar;  // supportBar of its arc count
+  };
+  std::vector<FailedRefit> failedRefits_;
   // Semi-major axis of the largest ellipse of this frame's first look that had good arcs and
   // some support but failed validation (SecondLookOptions::nearMissSupport).
   double largestNearMiss_ = 0;

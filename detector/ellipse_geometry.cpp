@@ -69,6 +69,15 @@ Eigen::Vector2d ellipseNormal(const Ellipse& e, double t) {
   return n.normalized();
 }
 
+double perimeterOffset(const Ellipse& e1, const Ellipse& e2) {
+  // The angle between the major axes, modulo a half turn.
+  double turn = std::fmod(std::abs(e1.angleRad - e2.angleRad), M_PI);
+  turn = std::min(turn, M_PI - turn);
+  const double elongation = std::max(std::abs(e1.a - e1.b), std::abs(e2.a - e2.b));
+  return std::hypot(e1.x - e2.x, e1.y - e2.y) + std::abs(e1.a - e2.a) + std::abs(e1.b - e2.b) +
+         elongation * turn;
+}
+
 double ellipsePerimeter(const Ellipse& e) {
   const double h = std::pow(e.a - e.b, 2) / std::pow(e.a + e.b, 2);
   return kPi * (e.a + e.b) * (1.0 + 3.0 * h / (10.0 + std::sqrt(4.0 - 3.0 * h)));

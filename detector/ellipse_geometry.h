@@ -39,6 +39,11 @@ Eigen::Vector2d ellipseNormal(const Ellipse& e, double t);
 // Ramanujan's second approximation of the perimeter (relative error below 1e-9 for b/a > 0.1).
 double ellipsePerimeter(const Ellipse& e);
 
+// About how far apart the perimeters of two ellipses of nearly the same shape lie, pixels: the
+// centres' distance, the axes' differences and the rotation's sweep, (a - b) times the angle
+// between them (none for a circle). An estimate for telling near-identical fits apart.
+double perimeterOffset(const Ellipse& e1, const Ellipse& e2);
+
 // Conic coefficients of the ellipse, scaled so that F0 (the value at the centre) is -1.
 Conic ellipseToConic(const Ellipse& e);
 

@@ -20,6 +20,7 @@ std::string RefitOptions::Check() const {
   if (!(maxOtherPolarity >= 0 && maxOtherPolarity <= 1)) {
     return "refit.max_other_polarity must be in [0, 1]";
   }
+  if (!(repeatTolerance >= 0)) return "refit.repeat_tolerance must be >= 0";
   return "";
 }
 

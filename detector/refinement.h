@@ -43,6 +43,10 @@ struct RefitOptions {
   // The refit is dropped when more than this share of its perimeter is backed by edges of the
   // other polarity.
   double maxOtherPolarity = 0.05;
+  // A refit that failed is not tried again in the same look from a start within this many
+  // pixels of its start (perimeterOffset), same polarity, bar as high: the several groups of
+  // one outline fit nearly the same ellipse, and a large one's refit is costly. 0: every one.
+  double repeatTolerance = 2.0;
 
   std::string Check() const;
 };

@@ -95,6 +95,19 @@ TEST_CASE("perimeter matches a fine polygon") {
   CHECK(dockring::ellipsePerimeter(e) == Approx(len).epsilon(1e-6));
 }
 
+TEST_CASE("perimeterOffset: centre shift, axis changes and a turn swept by the elongation") {
+  const Ellipse e{100, 80, 50, 20, 0.3};
+  CHECK(dockring::perimeterOffset(e, e) == 0);
+  CHECK(dockring::perimeterOffset(e, {103, 84, 50, 20, 0.3}) == Approx(5));
+  CHECK(dockring::perimeterOffset(e, {100, 80, 51, 19.5, 0.3}) == Approx(1.5));
+  CHECK(dockring::perimeterOffset(e, {100, 80, 50, 20, 0.4}) == Approx(3));
+  // A half turn is the same ellipse; angles either side of it are close.
+  CHECK(dockring::perimeterOffset(e, {100, 80, 50, 20, 0.3 + M_PI}) == Approx(0).margin(1e-9));
+  CHECK(dockring::perimeterOffset({0, 0, 50, 20, 0.05}, {0, 0, 50, 20, M_PI - 0.05}) == Approx(3));
+  // A circle turned is the same circle.
+  CHECK(dockring::perimeterOffset({0, 0, 20, 20, 0.1}, {0, 0, 20, 20, 1.4}) == 0);
+}
+
 TEST_CASE("IoU: identical is 1, disjoint 0, and two circles match the lens area") {
   const Ellipse c1{0, 0, 10, 10, 0};
   CHECK(dockring::ellipseIoU(c1, c1) == Approx(1.0).epsilon(1e-5));

@@ -265,3 +265,26 @@ TEST_CASE("a tracked video keeps the ring while an arm crosses it, and says how 
   CHECK(found == frames);
   CHECK(leastSeen < 0.95);
 }
+
+TEST_CASE("a refit not tried again beside one that failed changes no answer", "[hard]") {
+  // Stills of the seed-1 yardstick (330 ring frames, then the ring-free ones) where several
+  // groups of one outline fit nearly the same ellipse and the refits their twins would repeat
+  // are skipped, ring frames of several conditions and ring-free ones. On 94 and 260 a
+  // tolerance of 40 px skips refits of other ellipses and changes the answer.
+  dockring::DetectorOptions everyRefit;
+  everyRefit.refit.repeatTolerance = 0;
+  dockring::EllipseDetector skipping, trying(everyRefit);
+  int answers = 0;
+  for (int index : {18, 23, 27, 35, 46, 51, 94, 260, 330, 336, 341, 346}) {
+    const dockring::HardScene scene =
+        dockring::renderHardScene(dockring::hardSceneSpec(1, index, 330));
+    const auto a = skipping.detect(scene.image, dockring::DetectMode::Ring);
+    const auto b = trying.detect(scene.image, dockring::DetectMode::Ring);
+    REQUIRE(a.ellipses.size() == b.ellipses.size());
+    if (a.ellipses.empty()) continue;
+    ++answers;
+    CHECK(a.ellipses[0].ellipse.x == b.ellipses[0].ellipse.x);
+    CHECK(a.ellipses[0].ellipse.a == b.ellipses[0].ellipse.a);
+  }
+  CHECK(answers >= 4);
+}
