@@ -66,9 +66,10 @@ void gatherSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
   for (int k = 0; k < samples; ++k) {
     const double t = 2.0 * M_PI * k / samples;
     const double ct = std::cos(t), st = std::sin(t);
-    const Eigen::Vector2d p = frame.point(ct, st), n = frame.normal(ct, st);
+    const Eigen::Vector2d p = frame.point(ct, st);
     const int ix = static_cast<int>(std::lround(p.x())), iy = static_cast<int>(std::lround(p.y()));
-    if (ix < r || iy < r || ix >= w - r || iy >= h - r) continue;
+    if (ix < r || iy < r || ix >= w - r || iy >= h - r || !edgeNear(edges, ix, iy, r)) continue;
+    const Eigen::Vector2d n = frame.normal(ct, st);
     // The backing pixel nearest to the perimeter point, if any.
     double best = 1e9;
     int bx = -1, by = -1;

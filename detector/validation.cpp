@@ -60,6 +60,7 @@ PerimeterSupport supportAt(const EdgeMap& edges, const Ellipse& e, Polarity pola
     const int ix = cvRound(px), iy = cvRound(py);
     if (ix < r || iy < r || ix >= w - r || iy >= h - r) continue;
     ++inside;
+    if (!edgeNear(edges, ix, iy, r)) continue;
     const double nu = ct / e.a, nv = st / e.b;
     const double nx = nu * ca - nv * sa, ny = nu * sa + nv * ca;
     const double nlen = std::sqrt(nx * nx + ny * ny);

@@ -49,6 +49,19 @@ inline bool backsPerimeter(const EdgeMap& edges, int x, int y, double nx, double
   return static_cast<int>(polarity) * (gx * nx + gy * ny) >= cosine * std::sqrt(gx * gx + gy * gy);
 }
 
+// True when an edge pixel lies within `r` pixels (a square) of (x, y), which must be at least
+// `r` inside the map: most perimeter samples of a failing candidate have none, and for them
+// the normal need not be computed.
+inline bool edgeNear(const EdgeMap& edges, int x, int y, int r) {
+  for (int dy = -r; dy <= r; ++dy) {
+    const uchar* row = edges.edges.ptr<uchar>(y + dy) + x;
+    for (int dx = -r; dx <= r; ++dx) {
+      if (row[dx]) return true;
+    }
+  }
+  return false;
+}
+
 struct PerimeterSupport {
   double support = 0.0;       // share of in-image perimeter samples backed by an edge pixel
   double tightSupport = 0.0;  // the same, the backing pixel being the sample's own pixel

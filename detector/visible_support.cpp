@@ -51,18 +51,22 @@ void sampleStates(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
   const double cd = std::cos(2.0 * M_PI / n), sd = std::sin(2.0 * M_PI / n);
   double ct = 1.0, st = 0.0;
   for (int k = 0; k < n; ++k) {
-    const double px = e.x + e.a * ct * ca - e.b * st * sa;
-    const double py = e.y + e.a * ct * sa + e.b * st * ca;
-    const double nu = ct / e.a, nv = st / e.b;
+    const double c = ct, s = st;
+    ct = c * cd - s * sd;
+    st = s * cd + c * sd;
+    const double px = e.x + e.a * c * ca - e.b * s * sa;
+    const double py = e.y + e.a * c * sa + e.b * s * ca;
+    const int ix = cvRound(px), iy = cvRound(py);
+    if (ix < r || iy < r || ix >= w - r || iy >= h - r) continue;
+    if (!edgeNear(edges, ix, iy, r)) {
+      (*states)[k] = kUnbacked;
+      continue;
+    }
+    const double nu = c / e.a, nv = s / e.b;
     double nx = nu * ca - nv * sa, ny = nu * sa + nv * ca;
     const double nlen = std::sqrt(nx * nx + ny * ny);
     nx /= nlen;
     ny /= nlen;
-    const double ct1 = ct * cd - st * sd;
-    st = st * cd + ct * sd;
-    ct = ct1;
-    const int ix = cvRound(px), iy = cvRound(py);
-    if (ix < r || iy < r || ix >= w - r || iy >= h - r) continue;
     bool hit = false;
     for (int dy = -r; dy <= r && !hit; ++dy) {
       for (int dx = -r; dx <= r && !hit; ++dx) {
