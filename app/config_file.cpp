@@ -48,6 +48,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"grouping", "max_pair_fits", &o.grouping.maxPairFits},
       {"fit", "min_semi_axis", &o.fit.minSemiAxis},
       {"fit", "min_axis_ratio", &o.fit.minAxisRatio},
+      {"fit", "min_axis_ratio_ring", &o.fit.minAxisRatioRing},
       {"fit", "max_semi_axis_per_diagonal", &o.fit.maxSemiAxisPerDiagonal},
       {"validation", "inlier_distance", &o.validation.inlierDistance},
       {"validation", "min_arc_score", &o.validation.minArcScore},

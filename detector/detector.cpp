@@ -326,6 +326,12 @@ void EllipseDetector::select(Detection* result) {
   result->ms.validate += msSince(t);
 }
 
+double EllipseDetector::minAxisRatio() const {
+  const FitOptions& fo = options_.fit;
+  return mode_ == DetectMode::Ring ? std::max(fo.minAxisRatio, fo.minAxisRatioRing)
+                                   : fo.minAxisRatio;
+}
+
 double EllipseDetector::supportBar(int count) const {
   if (mode_ == DetectMode::Ring && options_.visible.enabled) {
     return count == 2 ? options_.visible.minSupportTwoArcs : options_.visible.minSupport;
@@ -417,7 +423,7 @@ bool EllipseDetector::refitSupported(int count, DetectedEllipse* c) {
   Ellipse e = c->ellipse;
   for (int round = 0; round < ro.rounds; ++round) {
     if (!fitToSupport(edges_, e, c->polarity, wide, &refinePoints_, &e)) return failed();
-    if (e.b < options_.fit.minSemiAxis || e.b < options_.fit.minAxisRatio * e.a) return failed();
+    if (e.b < options_.fit.minSemiAxis || e.b < minAxisRatio() * e.a) return failed();
   }
   // This group's arcs must lie on the refit; another group's may.
   c->arcScore = arcScore(arcs_.points, ranges_, e, validation_.inlierDistance);
@@ -441,7 +447,7 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
   Ellipse e;
   const bool fitted = fitEllipseDirect(arcs_.points, ranges_, &e);
   ms->fit += msSince(t);
-  if (!fitted || e.b < fo.minSemiAxis || e.b < fo.minAxisRatio * e.a ||
+  if (!fitted || e.b < fo.minSemiAxis || e.b < minAxisRatio() * e.a ||
       e.a > fo.maxSemiAxisPerDiagonal * diagonal) {
     return false;
   }

@@ -209,6 +209,8 @@ class EllipseDetector {
   void select(Detection* result);
   // The support tests of a fitted group into `c`; true when it is supported: along the whole
   // perimeter (all mode), or on the part in view with its gaps explained (ring mode).
+  // The least b / a of a fit in the detect() in progress (FitOptions).
+  double minAxisRatio() const;
   // The support a candidate of `count` arcs must reach in the detect() in progress.
   double supportBar(int count) const;
   bool wholeSupported(const Ellipse& e, int count, DetectedEllipse* c);

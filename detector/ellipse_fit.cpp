@@ -10,6 +10,9 @@ namespace dockring {
 std::string FitOptions::Check() const {
   if (!(minSemiAxis > 0)) return "fit.min_semi_axis must be > 0";
   if (!(minAxisRatio > 0 && minAxisRatio <= 1)) return "fit.min_axis_ratio must be in (0, 1]";
+  if (!(minAxisRatioRing >= 0 && minAxisRatioRing <= 1)) {
+    return "fit.min_axis_ratio_ring must be in [0, 1]";
+  }
   if (!(maxSemiAxisPerDiagonal > 0)) return "fit.max_semi_axis_per_diagonal must be > 0";
   return "";
 }

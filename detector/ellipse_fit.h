@@ -21,6 +21,10 @@ struct FitOptions {
   double minSemiAxis = 3.0;
   // Fitted ellipses with b / a below this are rejected: that flat, they are lines.
   double minAxisRatio = 0.12;
+  // Ring mode's floor on b / a, above minAxisRatio: the ring seen up to acos(0.3), about 72
+  // degrees, from face-on. Flatter fits in a textured frame are arcs of different outlines, and
+  // validating them was a third of ring mode's cost on ring-free frames.
+  double minAxisRatioRing = 0.3;
   // Fitted ellipses with a larger semi-major axis than this multiple of the image diagonal are
   // rejected: a nearly straight arc fitted by a huge ellipse.
   double maxSemiAxisPerDiagonal = 1.0;

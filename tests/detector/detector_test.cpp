@@ -42,6 +42,28 @@ TEST_CASE("ring mode finds the inner boundary of drawn rings at many poses") {
   }
 }
 
+TEST_CASE("ring mode takes rings up to about 72 degrees from face-on, all mode flatter ones") {
+  const cv::Size size(640, 480);
+  const Ellipse steep{320, 240, 120, 42, 0.2}, flat{320, 240, 120, 30, 0.2};  // b/a 0.35, 0.25
+  dockring::EllipseDetector detector;
+  const auto s = detector.detect(ringScene(steep, size), DetectMode::Ring);
+  REQUIRE(s.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(s.ellipses[0].ellipse, steep) > 0.9);
+  const cv::Mat flatRing = ringScene(flat, size);
+  CHECK(detector.detect(flatRing, DetectMode::Ring).ellipses.empty());
+  bool inAll = false;
+  for (const auto& e : detector.detect(flatRing, DetectMode::All).ellipses) {
+    inAll = inAll || dockring::ellipseIoU(e.ellipse, flat) > 0.9;
+  }
+  CHECK(inAll);
+  dockring::DetectorOptions flatter;
+  flatter.fit.minAxisRatioRing = 0.2;
+  dockring::EllipseDetector lenient(flatter);
+  const auto f = lenient.detect(flatRing, DetectMode::Ring);
+  REQUIRE(f.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(f.ellipses[0].ellipse, flat) > 0.9);
+}
+
 TEST_CASE("ring mode returns nothing on flat gray, noise, rectangles and a bright disk") {
   dockring::EllipseDetector detector;
   const cv::Size size(480, 360);
