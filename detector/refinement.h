@@ -45,7 +45,8 @@ struct RefitOptions {
   double maxOtherPolarity = 0.05;
   // A refit that failed is not tried again in the same look from a start within this many
   // pixels of its start (perimeterOffset), same polarity, bar as high: the several groups of
-  // one outline fit nearly the same ellipse, and a large one's refit is costly. 0: every one.
+  // one outline fit nearly the same ellipse, and a large one's refit is costly. 0: only a start
+  // identical to one that failed is skipped.
   double repeatTolerance = 2.0;
 
   std::string Check() const;
