@@ -62,14 +62,18 @@ bool EllipseDetector::refitAtFullResolution(const cv::Mat& image, int reduction,
   return true;
 }
 
-bool EllipseDetector::quickRingStands(const Detection& quick, cv::Size size) const {
+bool EllipseDetector::quickRingStands(const Detection& quick, cv::Size size, int scale,
+                                      std::optional<std::pair<double, double>> trackedA) const {
   if (quick.ellipses.empty() || quickDetector_->firstLookInDoubt()) return false;
   const DetectedEllipse& ring = quick.ellipses[0];
   // Only a ring in full view: at the reduced scale an occluder's edges beside a gap blur into
   // one another, and a gap's explanation is the direct path's to judge. And only the ring's
   // signature, a concentric partner, where its face is in the frame: a round occluder over a
-  // partly hidden ring is a whole ellipse, the ring not.
-  return ring.visibleShare >= 1.0 && (ring.partnerScale > 0 || !faceInFrame(ring.ellipse, size));
+  // partly hidden ring is a whole ellipse, the ring not; unless it is the tracked ring's size.
+  if (ring.visibleShare < 1.0) return false;
+  if (ring.partnerScale > 0 || !faceInFrame(ring.ellipse, size)) return true;
+  const double a = ring.ellipse.a * scale;
+  return trackedA && a >= trackedA->first && a <= trackedA->second;
 }
 
 std::string CoarseOptions::Check() const {
@@ -81,7 +85,8 @@ std::string CoarseOptions::Check() const {
   return profile.Check();
 }
 
-bool EllipseDetector::quickLook(const cv::Mat& image, const cv::Mat& frame, int f, Detection* out) {
+bool EllipseDetector::quickLook(const cv::Mat& image, const cv::Mat& frame, int f, Detection* out,
+                                std::optional<std::pair<double, double>> trackedA) {
   if (!quickDetector_) {
     DetectorOptions quick = options_;
     quick.coarse.enabled = false;
@@ -99,7 +104,7 @@ bool EllipseDetector::quickLook(const cv::Mat& image, const cv::Mat& frame, int 
   const double resizeMs = msSince(t);
   quickDetector_->detect(quickReduced_, DetectMode::Ring, out);
   out->ms.edges += resizeMs;
-  if (!quickRingStands(*out, quickReduced_.size())) return false;
+  if (!quickRingStands(*out, quickReduced_.size(), 2 * f, trackedA)) return false;
   // Confirmed at full resolution: its refit along the normals must hold, nearly all round.
   quickRing_ = out->ellipses[0];
   t = Clock::now();
@@ -121,7 +126,8 @@ const cv::Mat& EllipseDetector::reducedFrame(const cv::Mat& image, int f) {
   return reduced_;
 }
 
-bool EllipseDetector::detectQuick(const cv::Mat& image, Detection* out) {
+bool EllipseDetector::detectQuick(const cv::Mat& image, Detection* out,
+                                  std::optional<std::pair<double, double>> trackedA) {
   const auto start = Clock::now();
   out->ellipses.clear();
   out->ms = {};
@@ -134,7 +140,7 @@ bool EllipseDetector::detectQuick(const cv::Mat& image, Detection* out) {
   if (!quickLookFits({image.cols / f, image.rows / f})) return false;
   const cv::Mat& frame = reducedFrame(image, f);
   const double resizeMs = msSince(start);
-  const bool stands = quickLook(image, frame, f, out);
+  const bool stands = quickLook(image, frame, f, out, trackedA);
   out->ms.edges += resizeMs;
   out->ellipses.clear();
   if (stands) {

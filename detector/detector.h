@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -179,7 +180,12 @@ class EllipseDetector {
   // quick look finds one that stands, refitted at full resolution, else none; frames too small
   // for a quick look give none. A subset of what detect() answers, at a fraction of its cost on
   // a frame without a ring: a tracker's look over the whole frame. True when it found the ring.
-  bool detectQuick(const cv::Mat& image, Detection* out);
+  // With `trackedA` (a tracker's semi-major axis range, full resolution, min <= max), a ring in
+  // full view without a concentric partner also stands when its size lies in that range: where
+  // the track's ring is, a round occluder of its very size is unlikely, and a ring whose face
+  // is faint on one side has no partner.
+  bool detectQuick(const cv::Mat& image, Detection* out,
+                   std::optional<std::pair<double, double>> trackedA = std::nullopt);
 
   // The intermediate results of the last detect(), for drawing and tests.
   const EdgeMap& edges() const { return edges_; }
@@ -239,9 +245,12 @@ class EllipseDetector {
   static bool detectable(const cv::Mat& image);
   // The quick look (CoarseOptions) at `frame`, which is `image` reduced by `f` (f 1: `image`
   // itself), into `out`; true when its ring stands, confirmed and refitted into quickRing_.
-  bool quickLook(const cv::Mat& image, const cv::Mat& frame, int f, Detection* out);
-  // True when the quick look's answer `quick`, on a frame of `size`, is taken (CoarseOptions).
-  bool quickRingStands(const Detection& quick, cv::Size size) const;
+  bool quickLook(const cv::Mat& image, const cv::Mat& frame, int f, Detection* out,
+                 std::optional<std::pair<double, double>> trackedA = std::nullopt);
+  // True when the quick look's answer `quick`, on a frame of `size` that is the full one
+  // reduced by `scale`, is taken (CoarseOptions; `trackedA` as detectQuick's).
+  bool quickRingStands(const Detection& quick, cv::Size size, int scale,
+                       std::optional<std::pair<double, double>> trackedA) const;
   // `ring`, found on the frame reduced by `reduction`, scaled up and refitted along its
   // normals in `image` (the points into coarseProfile_); false, the ring only scaled up, when
   // the refit fails or moves it further than the reduced scale's error.

@@ -230,7 +230,10 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
   if (!found && waitForFull && options_.quickLookWhileWaiting) {
     answeredBy_ = TrackSearch::Quick;
     const StageTimes spent = result.ms;
-    found = detector_.detectQuick(frame, &result);
+    // A jolt throws the view, not the ring's size: the quick look may take an unpaired ring
+    // of the track's size.
+    const double a = predicted->a, change = options_.maxSizeChange;
+    found = detector_.detectQuick(frame, &result, std::make_pair(a / change, a * change));
     addStageTimes(spent, &result.ms);
   }
   if (!found && !waitForFull) {

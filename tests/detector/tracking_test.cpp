@@ -101,6 +101,40 @@ TEST_CASE(
   CHECK(backWithout);
 }
 
+TEST_CASE(
+    "a jolted ring without a concentric partner is taken by the quick look at the track's size") {
+  // A dark hatch straight on a face as bright as its surroundings: no outer edge, no partner
+  // (as a face whose dark side is the body's grey).
+  auto unpaired = [](const Ellipse& inner) {
+    cv::Mat img(480, 640, CV_8UC1, cv::Scalar(190));
+    dockring::test::fillEllipse(img, inner, 25);
+    dockring::test::addNoise(img, 3, 11);
+    return img;
+  };
+  const Ellipse thrown{310, 265, 70, 56, 0.3};
+  const cv::Mat frame = unpaired(thrown);
+  dockring::EllipseDetector detector;
+  dockring::Detection d;
+  REQUIRE(detector.detect(frame, dockring::DetectMode::Ring).ellipses.size() == 1);
+  CHECK_FALSE(detector.detectQuick(frame, &d));  // a whole ellipse alone: maybe an occluder
+  CHECK(detector.detectQuick(frame, &d, std::make_pair(60.0, 80.0)));
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, thrown) > 0.95);
+  CHECK_FALSE(detector.detectQuick(frame, &d, std::make_pair(30.0, 50.0)));  // not its size
+
+  dockring::RingTracker tracker;
+  Ellipse ring{220, 220, 70, 56, 0.3};
+  for (int i = 0; i < 4; ++i) {
+    tracker.track(unpaired(ring));
+    ring.x += 6;
+  }
+  REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
+  const auto jolt = tracker.track(frame);
+  CHECK(tracker.answeredBy() == TrackSearch::Quick);
+  REQUIRE(jolt.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(jolt.ellipses[0].ellipse, thrown) > 0.95);
+}
+
 TEST_CASE("with missesBeforeFullSearch 0 the frame the ring jumps in is searched in full") {
   dockring::TrackingOptions o;
   o.missesBeforeFullSearch = 0;
