@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -178,12 +179,12 @@ class EllipseDetector {
 
   // Ring mode's quick look alone (CoarseOptions::quickLookPixels): the frame's ring where the
   // quick look finds one that stands, refitted at full resolution, else none; frames too small
-  // for a quick look give none. A subset of what detect() answers, at a fraction of its cost on
-  // a frame without a ring: a tracker's look over the whole frame. True when it found the ring.
-  // With `trackedA` (a tracker's semi-major axis range, full resolution, min <= max), a ring in
-  // full view without a concentric partner also stands when its size lies in that range: where
-  // the track's ring is, a round occluder of its very size is unlikely, and a ring whose face
-  // is faint on one side has no partner.
+  // for a quick look give none. Without `trackedA`, a subset of what detect() answers, at a
+  // fraction of its cost on a frame without a ring: a tracker's look over the whole frame. True
+  // when it found the ring. With `trackedA` (a tracker's semi-major axis range, full resolution,
+  // min <= max), a ring in full view without a concentric partner also stands when its size lies in
+  // that range: where the track's ring is, a round occluder of its very size is unlikely, and a
+  // ring whose face is faint on one side has no partner.
   bool detectQuick(const cv::Mat& image, Detection* out,
                    std::optional<std::pair<double, double>> trackedA = std::nullopt);
 
