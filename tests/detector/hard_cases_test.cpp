@@ -271,9 +271,9 @@ TEST_CASE("a refit not tried again beside one that failed changes no answer", "[
   // groups of one outline fit nearly the same ellipse and the refits their twins would repeat
   // are skipped, ring frames of several conditions and ring-free ones. On 94 and 260 a
   // tolerance of 40 px skips refits of other ellipses and changes the answer.
-  dockring::DetectorOptions everyRefit;
-  everyRefit.refit.repeatTolerance = 0;
-  dockring::EllipseDetector skipping, trying(everyRefit);
+  dockring::DetectorOptions exactRepeatsOnly;
+  exactRepeatsOnly.refit.repeatTolerance = 0;
+  dockring::EllipseDetector skipping, trying(exactRepeatsOnly);
   int answers = 0;
   for (int index : {18, 23, 27, 35, 46, 51, 94, 260, 330, 336, 341, 346}) {
     const dockring::HardScene scene =
