@@ -66,18 +66,22 @@ void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* storage, cv::Mat* lab
   *labels = padded(cv::Rect(1, 1, size.width, size.height));
   edgePixels->clear();
   const int w = edges.edges.cols;
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "pixel k of a word is its byte k");
+  constexpr uint64_t kLow7 = 0x7F7F7F7F7F7F7F7F;
   for (int y = 0; y < edges.edges.rows; ++y) {
     const uchar* e = edges.edges.ptr<uchar>(y);
     const short* dx = edges.dx.ptr<short>(y);
     const short* dy = edges.dy.ptr<short>(y);
     uchar* l = labels->ptr<uchar>(y);
+    // Without branches on the gradient's signs, which are noise on texture.
     auto visit = [&](int x) {
       edgePixels->push_back({x, y});
-      l[x] = static_cast<uchar>(gradientQuadrant(dx[x], dy[x]) + 1);
+      const int down = dy[x] < 0, left = dx[x] < 0;
+      const int quadrant = 2 * down + (down ^ left);
+      l[x] = static_cast<uchar>((dx[x] != 0 && dy[x] != 0) ? quadrant + 1 : 0);
     };
     int x = 0;
     for (; x + 8 <= w; x += 8) {
-      uint64_t word;
       if (x + 32 <= w) {  // four words at once over the empty stretches
         uint64_t words[4];
         std::memcpy(words, e + x, sizeof words);
@@ -86,11 +90,11 @@ void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* storage, cv::Mat* lab
           continue;
         }
       }
+      uint64_t word;
       std::memcpy(&word, e + x, sizeof word);
-      if (word == 0) continue;
-      for (int k = x; k < x + 8; ++k) {
-        if (e[k]) visit(k);
-      }
+      // The top bit of each nonzero byte, with no carry from one byte into the next.
+      word = (((word & kLow7) + kLow7) | word) & ~kLow7;
+      for (; word != 0; word &= word - 1) visit(x + (__builtin_ctzll(word) >> 3));
     }
     for (; x < w; ++x) {
       if (e[x]) visit(x);

@@ -185,7 +185,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
     const std::optional<DetectedEllipse> first =
         result.ellipses.empty() ? std::nullopt : std::optional(result.ellipses[0]);
     // Thresholds above the frame's noise: its median gradient magnitude, times a factor.
-    const double noise = look.noiseFactor * medianGradientMagnitude(edges_, &magnitudeScratch_);
+    const double noise = look.noiseFactor * medianGradientMagnitude(edges_);
     EdgeOptions faint = options_.edges;
     faint.cannyHigh = std::max(look.cannyHigh, noise);
     faint.cannyLow = std::min(faint.cannyHigh, std::max(look.cannyLow, 0.45 * noise));

@@ -291,7 +291,6 @@ class EllipseDetector {
   double largestNearMiss_ = 0;
   PolygonScratch polygonScratch_;
   std::vector<uint8_t> sampleStates_;
-  std::vector<int> magnitudeScratch_;
   std::vector<double> partnerScratch_;
   // The coarse path: the reduced frame, its own detector (coarse off), the full-resolution refit;
   // the quick look's frame and detector (the first look alone).

@@ -1,6 +1,7 @@
 #include "detector/edges.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -418,18 +419,22 @@ void rethresholdEdges(double cannyLow, double cannyHigh, EdgeMap* edges) {
   cannyFromDerivatives(cannyLow, cannyHigh, /*magnitudeKept=*/true, edges);
 }
 
-double medianGradientMagnitude(const EdgeMap& edges, std::vector<int>* scratch) {
-  // The median of the squared magnitudes detectEdges kept, its root taken once: the truncated
-  // root is monotonic, so this is the median of the truncated magnitudes.
-  scratch->clear();
+double medianGradientMagnitude(const EdgeMap& edges) {
+  // A histogram of the truncated magnitudes: the truncated root is monotonic, so the bin where
+  // the count passes half is the truncated root of the median squared magnitude.
+  constexpr int kBins = 2048;  // magnitudes are below sqrt(2) * 4 * 255 < 1443
+  std::array<int, kBins> count{};
+  int samples = 0;
   for (int y = 0; y < edges.dx.rows; y += 4) {
     const int* m = edges.magnitude.ptr<int>(y + 1) + 1;
-    for (int x = 0; x < edges.dx.cols; x += 4) scratch->push_back(m[x]);
+    for (int x = 0; x < edges.dx.cols; x += 4, ++samples) {
+      ++count[std::min(static_cast<int>(std::sqrt(static_cast<double>(m[x]))), kBins - 1)];
+    }
   }
-  if (scratch->empty()) return 0.0;
-  auto mid = scratch->begin() + scratch->size() / 2;
-  std::nth_element(scratch->begin(), mid, scratch->end());
-  return static_cast<int>(std::sqrt(static_cast<double>(*mid)));
+  if (samples == 0) return 0.0;
+  int rank = samples / 2, bin = 0;
+  while (rank >= count[bin]) rank -= count[bin++];
+  return bin;
 }
 
 }  // namespace dockring

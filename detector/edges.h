@@ -70,7 +70,6 @@ void rethresholdEdges(double cannyLow, double cannyHigh, EdgeMap* edges);
 // The median L2 gradient magnitude (truncated to an integer) of `edges`' derivatives over every
 // 4th pixel of every 4th row, from the squared magnitude detectEdges left: on most frames flat
 // surfaces dominate, so it measures noise and fine texture.
-// `scratch` is reused between calls.
-double medianGradientMagnitude(const EdgeMap& edges, std::vector<int>* scratch);
+double medianGradientMagnitude(const EdgeMap& edges);
 
 }  // namespace dockring

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -260,4 +261,24 @@ TEST_CASE("the edge pass in stripes gives the serial result exactly") {
   // Stripes have 64 rows at least.
   CHECK(dockring::edgeStripes(striped, 200) == 3);
   CHECK(dockring::edgeStripes(striped, 63) == 1);
+}
+
+TEST_CASE("the median gradient magnitude is that of every 4th pixel of every 4th row, truncated") {
+  // Noise over a ramp and a disk: magnitudes from a few grey levels to a strong edge's.
+  cv::Mat img = dockring::test::ellipseImage({203, 151}, {100, 75, 40, 25, 0.5}, 30, 210);
+  cv::Mat noise(img.size(), CV_8UC1);
+  cv::randu(noise, 0, 40);
+  img += noise;
+  dockring::EdgeMap map;
+  dockring::detectEdges(img, {}, &map);
+  std::vector<double> magnitudes;
+  for (int y = 0; y < img.rows; y += 4) {
+    for (int x = 0; x < img.cols; x += 4) {
+      magnitudes.push_back(std::hypot(map.dx.at<short>(y, x), map.dy.at<short>(y, x)));
+    }
+  }
+  std::sort(magnitudes.begin(), magnitudes.end());
+  const double median = std::floor(magnitudes[magnitudes.size() / 2]);
+  CHECK(median > 5);
+  CHECK(dockring::medianGradientMagnitude(map) == median);
 }
