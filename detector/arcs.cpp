@@ -308,6 +308,31 @@ void extractArcs(const EdgeMap& edges, const ArcOptions& options, ArcSet* out) {
   }
 }
 
+void takeArcsOfPolarity(Polarity polarity, ArcSet* from, ArcSet* to) {
+  to->points.clear();
+  to->arcs.clear();
+  // The arcs kept are compacted in place: each one's points move only towards the front.
+  size_t keptArcs = 0;
+  int keptPoints = 0;
+  for (Arc arc : from->arcs) {
+    const auto first = from->points.begin() + arc.begin, last = from->points.begin() + arc.end;
+    if (arc.polarity == polarity) {
+      arc.begin = static_cast<int>(to->points.size());
+      to->points.insert(to->points.end(), first, last);
+      arc.end = static_cast<int>(to->points.size());
+      to->arcs.push_back(arc);
+      continue;
+    }
+    std::copy(first, last, from->points.begin() + keptPoints);
+    arc.end = keptPoints + arc.size();
+    arc.begin = keptPoints;
+    keptPoints = arc.end;
+    from->arcs[keptArcs++] = arc;
+  }
+  from->arcs.resize(keptArcs);
+  from->points.resize(keptPoints);
+}
+
 void copyArcsShifted(const ArcSet& from, cv::Point offset, ArcSet* to) {
   to->points = from.points;
   to->arcs = from.arcs;

@@ -107,6 +107,11 @@ void classifyArc(int gradQuadrant, double sagittaSign, ArcQuadrant* quadrant, Po
 // Links the edge points of `edges` into classified arcs.
 void extractArcs(const EdgeMap& edges, const ArcOptions& options, ArcSet* out);
 
+// Moves the arcs of `polarity` (with their points) from *from into *to, which is emptied first;
+// both keep their arcs in extraction order, as extractArcs with only that polarity (or only the
+// other) would have made them.
+void takeArcsOfPolarity(Polarity polarity, ArcSet* from, ArcSet* to);
+
 // The points and arcs of `from` (not its scratch) into *to, moved by `offset`: a window's arcs
 // in full-frame coordinates, for drawing and output.
 void copyArcsShifted(const ArcSet& from, cv::Point offset, ArcSet* to);

@@ -295,7 +295,22 @@ void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOption
   ms->edges += msSince(t);
 
   t = Clock::now();
-  extractArcs(edges_, arcOptions, &arcs_);
+  if (pass == EdgePass::FirstLook && rimArcsKept_) {
+    // The thin-band look's arcs are the first look's bright-inside ones, taken aside by it.
+    arcs_.points.swap(rimArcs_.points);
+    arcs_.arcs.swap(rimArcs_.arcs);
+    rimArcsKept_ = false;
+  } else {
+    // Ring mode's first look extracts the bright-inside arcs with the rest, for the thin-band
+    // look (the same edges and options but for the polarity), and sets them aside.
+    const bool keepRims =
+        pass == EdgePass::Detect && mode_ == DetectMode::Ring && options_.thinBand.enabled;
+    ArcOptions withRims = arcOptions;
+    withRims.keepBrightInside = withRims.keepBrightInside || keepRims;
+    extractArcs(edges_, withRims, &arcs_);
+    if (keepRims) takeArcsOfPolarity(Polarity::BrightInside, &arcs_, &rimArcs_);
+    if (pass == EdgePass::Detect) rimArcsKept_ = keepRims;
+  }
   ms->arcs += msSince(t);
 
   t = Clock::now();

@@ -273,6 +273,9 @@ class EllipseDetector {
   cv::Mat firstLookStorage_;
   bool firstLookEdgesSaved_ = false;
   ArcSet arcs_;
+  // The first look's bright-inside arcs, for the thin-band look (ring mode).
+  ArcSet rimArcs_;
+  bool rimArcsKept_ = false;
   GroupingScratch groupingScratch_;
   std::vector<ArcTriplet> triplets_;
   std::vector<std::pair<int, int>> ranges_;

@@ -140,3 +140,36 @@ TEST_CASE("copyArcsShifted moves every point, box and end of the arcs by the off
   CHECK(to.points == from.points);
   CHECK(to.arcs[0].right == from.arcs[0].right);
 }
+
+TEST_CASE("takeArcsOfPolarity leaves each polarity's arcs as extracting it alone would") {
+  // A dark hatch and a bright disk beside it, over noise: arcs of both polarities, interleaved.
+  cv::Mat img = dockring::test::ellipseImage({320, 240}, {100, 120, 60, 45, 0.4}, 40, 170);
+  dockring::test::fillEllipse(img, {240, 110, 40, 30, 1.1}, 240);
+  dockring::test::addNoise(img, 4, 7);
+  dockring::EdgeMap edges;
+  dockring::detectEdges(img, {}, &edges);
+  dockring::ArcSet both, dark, bright, taken;
+  dockring::extractArcs(edges, {}, &both);
+  dockring::ArcOptions darkOnly, brightOnly;
+  darkOnly.keepBrightInside = false;
+  brightOnly.keepDarkInside = false;
+  dockring::extractArcs(edges, darkOnly, &dark);
+  dockring::extractArcs(edges, brightOnly, &bright);
+  REQUIRE(dark.arcs.size() >= 4);
+  REQUIRE(bright.arcs.size() >= 4);
+  taken.points = {{9, 9}};  // emptied first
+  dockring::takeArcsOfPolarity(Polarity::BrightInside, &both, &taken);
+  auto same = [](const dockring::ArcSet& x, const dockring::ArcSet& y) {
+    if (x.arcs.size() != y.arcs.size() || x.points != y.points) return false;
+    for (size_t k = 0; k < x.arcs.size(); ++k) {
+      const dockring::Arc &a = x.arcs[k], &b = y.arcs[k];
+      if (a.begin != b.begin || a.end != b.end || a.quadrant != b.quadrant ||
+          a.polarity != b.polarity || a.left != b.left || a.normalRight != b.normalRight) {
+        return false;
+      }
+    }
+    return true;
+  };
+  CHECK(same(both, dark));
+  CHECK(same(taken, bright));
+}
