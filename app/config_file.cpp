@@ -70,6 +70,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"refit", "rounds", &o.refit.rounds},
       {"refit", "max_other_polarity", &o.refit.maxOtherPolarity},
       {"refit", "repeat_tolerance", &o.refit.repeatTolerance},
+      {"refit", "taken_tolerance", &o.refit.takenTolerance},
       {"visible", "enabled", &o.visible.enabled},
       {"visible", "min_whole_support", &o.visible.minWholeSupport},
       {"visible", "min_gap_share", &o.visible.minGapShare},

@@ -420,6 +420,13 @@ bool EllipseDetector::refitSupported(int count, DetectedEllipse* c) {
   const RefitOptions& ro = options_.refit;
   if (!ro.enabled || c->support < ro.minSupport) return false;
   if (ro.maxSemiAxis > 0 && c->ellipse.a > ro.maxSemiAxis) return false;
+  // Beside an ellipse this look already took, a refit would find that one again.
+  for (const DetectedEllipse& taken : candidates_) {
+    if (taken.polarity == c->polarity &&
+        perimeterOffset(taken.ellipse, c->ellipse) <= ro.takenTolerance) {
+      return false;
+    }
+  }
   // A refit that failed against a bar fails against any higher one.
   const FailedRefit start{c->ellipse, c->polarity, supportBar(count)};
   for (const FailedRefit& f : failedRefits_) {

@@ -21,6 +21,7 @@ std::string RefitOptions::Check() const {
     return "refit.max_other_polarity must be in [0, 1]";
   }
   if (!(repeatTolerance >= 0)) return "refit.repeat_tolerance must be >= 0";
+  if (!(takenTolerance >= 0)) return "refit.taken_tolerance must be >= 0";
   return "";
 }
 

@@ -48,6 +48,9 @@ struct RefitOptions {
   // one outline fit nearly the same ellipse, and a large one's refit is costly. 0: only a start
   // identical to one that failed is skipped.
   double repeatTolerance = 2.0;
+  // Nor from a start within this many pixels of a candidate the look already took (same
+  // polarity): its refit would be that candidate again. 0: only an identical start.
+  double takenTolerance = 4.0;
 
   std::string Check() const;
 };

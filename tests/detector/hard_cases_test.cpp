@@ -288,3 +288,27 @@ TEST_CASE("a refit not tried again beside one that failed changes no answer", "[
   }
   CHECK(answers >= 4);
 }
+
+TEST_CASE("a refit not tried beside a candidate the look took keeps each answer", "[hard]") {
+  // Several groups of one outline: once one of them passed, the refits of the others would
+  // find it again. Skipping them moves an answer by a fraction of a pixel at most (the stills
+  // of the test above), and on seed 3's still 310 (a blob over half the ring) it keeps a
+  // refit of the blob's outline from outranking the ring.
+  dockring::DetectorOptions refitAll;
+  refitAll.refit.takenTolerance = 0;
+  dockring::EllipseDetector skipping, trying(refitAll);
+  for (int index : {18, 23, 27, 35, 46, 51, 94, 260, 330, 336, 341, 346}) {
+    const dockring::HardScene scene =
+        dockring::renderHardScene(dockring::hardSceneSpec(1, index, 330));
+    const auto a = skipping.detect(scene.image, dockring::DetectMode::Ring);
+    const auto b = trying.detect(scene.image, dockring::DetectMode::Ring);
+    REQUIRE(a.ellipses.size() == b.ellipses.size());
+    if (a.ellipses.empty()) continue;
+    CHECK(dockring::ellipseIoU(a.ellipses[0].ellipse, b.ellipses[0].ellipse) > 0.98);
+  }
+  const dockring::HardScene blob = dockring::renderHardScene(dockring::hardSceneSpec(3, 310, 330));
+  REQUIRE(blob.truth.has_value());
+  const auto found = skipping.detect(blob.image, dockring::DetectMode::Ring);
+  REQUIRE(!found.ellipses.empty());
+  CHECK(dockring::ellipseIoU(found.ellipses[0].ellipse, *blob.truth) >= 0.8);
+}
