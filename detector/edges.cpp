@@ -154,6 +154,42 @@ DOCKRING_VECTOR_CLONES void blurColumns(const cv::Mat& rowPass, const BlurKernel
   }
 }
 
+// blurRows and blurColumns for the usual 3-tap kernel: each row read and written once, in place
+// of once per tap; the same values.
+DOCKRING_VECTOR_CLONES void blurRows3(const cv::Mat& src, const BlurKernel& kernel, int y0, int y1,
+                                      cv::Mat* rowPass) {
+  const int w = src.cols;
+  const uint16_t w0 = static_cast<uint16_t>(kernel.weights[0]);
+  const uint16_t w1 = static_cast<uint16_t>(kernel.weights[1]);
+  const uint16_t w2 = static_cast<uint16_t>(kernel.weights[2]);
+  for (int y = y0; y < y1; ++y) {
+    const uchar* in = src.ptr<uchar>(y);
+    uint16_t* out = rowPass->ptr<uint16_t>(y);
+    for (int x = 1; x < w - 1; ++x) {
+      out[x] = static_cast<uint16_t>(w0 * in[x - 1] + w1 * in[x] + w2 * in[x + 1]);
+    }
+    out[0] = static_cast<uint16_t>((w0 + w1) * in[0] + w2 * in[1]);
+    out[w - 1] = static_cast<uint16_t>(w0 * in[w - 2] + (w1 + w2) * in[w - 1]);
+  }
+}
+
+DOCKRING_VECTOR_CLONES void blurColumns3(const cv::Mat& rowPass, const BlurKernel& kernel, int y0,
+                                         int y1, cv::Mat* dst) {
+  const int w = rowPass.cols, h = rowPass.rows;
+  const uint32_t w0 = static_cast<uint32_t>(kernel.weights[0]);
+  const uint32_t w1 = static_cast<uint32_t>(kernel.weights[1]);
+  const uint32_t w2 = static_cast<uint32_t>(kernel.weights[2]);
+  for (int y = y0; y < y1; ++y) {
+    const uint16_t* up = rowPass.ptr<uint16_t>(std::max(y - 1, 0));
+    const uint16_t* mid = rowPass.ptr<uint16_t>(y);
+    const uint16_t* down = rowPass.ptr<uint16_t>(std::min(y + 1, h - 1));
+    uchar* out = dst->ptr<uchar>(y);
+    for (int x = 0; x < w; ++x) {
+      out[x] = static_cast<uchar>(((1u << 15) + w0 * up[x] + w1 * mid[x] + w2 * down[x]) >> 16);
+    }
+  }
+}
+
 // Both 3x3 Sobel derivatives for rows [y0, y1), the borders replicated: the values of
 // cv::Sobel (and cv::spatialGradient), from rows of the frame alone, so a stripe of a view
 // into larger storage reads no pixel beyond the frame.
@@ -342,22 +378,14 @@ DOCKRING_VECTOR_CLONES void finishMarks(int y0, int y1, cv::Mat* marks) {
 // magnitude exceeds low^2 and is a maximum across the edge is a candidate; candidates
 // 8-connected to one above high^2 become edges (255). The per-row passes run in
 // out->stripes bands; the hysteresis, which crosses them, on the calling thread.
-// `magnitudeKept`: out->magnitude already holds these derivatives' magnitude.
-void cannyFromDerivatives(double low, double high, bool magnitudeKept, EdgeMap* out) {
-  const int w = out->dx.cols, h = out->dx.rows;
+// out->magnitude holds their squared magnitude, as detectEdges leaves it.
+void cannyFromDerivatives(double low, double high, EdgeMap* out) {
+  const int h = out->dx.rows;
   // Squared magnitudes are integers: v > t^2 exactly when v > floor(t^2).
   const int lowSq = static_cast<int>(std::min(std::floor(low * low), 2147483647.0));
   const int highSq = static_cast<int>(std::min(std::floor(high * high), 2147483647.0));
   // Marks: 0 no edge, 1 candidate, 2 edge. Written into out->edges, made 0/255 at the end.
   const int stripes = out->stripes;
-  if (!magnitudeKept) {  // a rethreshold keeps the magnitude of the same derivatives
-    // Its border of zeros, so the suppression needs no bounds checks; by memset, as setTo
-    // would allocate for its scalar.
-    std::memset(out->magnitude.ptr<int>(0), 0, sizeof(int) * (w + 2));
-    std::memset(out->magnitude.ptr<int>(h + 1), 0, sizeof(int) * (w + 2));
-    forStripes(h, stripes,
-               [&](int y0, int y1, int) { squaredMagnitude(out->dx, out->dy, y0, y1, out); });
-  }
   if (static_cast<int>(out->stripeSeeds.size()) < stripes) out->stripeSeeds.resize(stripes);
   forStripes(h, stripes, [&](int y0, int y1, int s) {
     out->stripeSeeds[s].clear();
@@ -402,21 +430,37 @@ void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out)
     // Blurred straight into out->gray: an 8-bit gray input is read in place, not copied.
     // Each pass reads rows beyond its stripe, so all stripes finish one before the next.
     const BlurKernel kernel = gaussianKernel(options.blurKernel, options.blurSigma);
-    forStripes(size.height, stripes,
-               [&](int y0, int y1, int) { blurRows(gray, kernel, y0, y1, &out->rowBlur); });
+    const bool threeTaps = kernel.size == 3 && size.width >= 2;
+    forStripes(size.height, stripes, [&](int y0, int y1, int) {
+      if (threeTaps) {
+        blurRows3(gray, kernel, y0, y1, &out->rowBlur);
+      } else {
+        blurRows(gray, kernel, y0, y1, &out->rowBlur);
+      }
+    });
     forStripes(size.height, stripes, [&](int y0, int y1, int s) {
-      blurColumns(out->rowBlur, kernel, y0, y1, out->columnSum.ptr<uint32_t>(s), &out->gray);
+      if (threeTaps) {
+        blurColumns3(out->rowBlur, kernel, y0, y1, &out->gray);
+      } else {
+        blurColumns(out->rowBlur, kernel, y0, y1, out->columnSum.ptr<uint32_t>(s), &out->gray);
+      }
     });
   } else if (&gray != &out->gray) {
     gray.copyTo(out->gray);
   }
-  forStripes(size.height, stripes,
-             [&](int y0, int y1, int) { sobelRows(out->gray, y0, y1, &out->dx, &out->dy); });
-  cannyFromDerivatives(options.cannyLow, options.cannyHigh, /*magnitudeKept=*/false, out);
+  // The magnitude of each stripe while its derivatives are still in the cache; its border of
+  // zeros, so the suppression needs no bounds checks, by memset (setTo would allocate).
+  std::memset(out->magnitude.ptr<int>(0), 0, sizeof(int) * (size.width + 2));
+  std::memset(out->magnitude.ptr<int>(size.height + 1), 0, sizeof(int) * (size.width + 2));
+  forStripes(size.height, stripes, [&](int y0, int y1, int) {
+    sobelRows(out->gray, y0, y1, &out->dx, &out->dy);
+    squaredMagnitude(out->dx, out->dy, y0, y1, out);
+  });
+  cannyFromDerivatives(options.cannyLow, options.cannyHigh, out);
 }
 
 void rethresholdEdges(double cannyLow, double cannyHigh, EdgeMap* edges) {
-  cannyFromDerivatives(cannyLow, cannyHigh, /*magnitudeKept=*/true, edges);
+  cannyFromDerivatives(cannyLow, cannyHigh, edges);
 }
 
 double medianGradientMagnitude(const EdgeMap& edges) {
