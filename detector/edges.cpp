@@ -391,11 +391,9 @@ void cannyFromDerivatives(double low, double high, EdgeMap* out) {
     out->stripeSeeds[s].clear();
     suppressNonMaxima(out->dx, out->dy, lowSq, highSq, y0, y1, out, &out->stripeSeeds[s]);
   });
-  out->stack.clear();
-  for (int s = 0; s < stripes; ++s) {
-    out->stack.insert(out->stack.end(), out->stripeSeeds[s].begin(), out->stripeSeeds[s].end());
-  }
-  followEdges(&out->stack, &out->edges);
+  // Each stripe's seeds are grown in place: the edges do not depend on the seeds' order, and
+  // at a second look's low thresholds there are too many to copy into one stack.
+  for (int s = 0; s < stripes; ++s) followEdges(&out->stripeSeeds[s], &out->edges);
   forStripes(h, stripes, [&](int y0, int y1, int) { finishMarks(y0, y1, &out->edges); });
 }
 

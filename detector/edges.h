@@ -41,8 +41,8 @@ struct EdgeMap {
   // rethresholdEdges, which reads it instead of computing it again.
   cv::Mat magnitude;
   cv::Mat columnSum;             // scratch: CV_32SC1, a row per stripe for the blur's vertical pass
-  std::vector<cv::Point> stack;  // scratch: hysteresis
-  std::vector<std::vector<cv::Point>> stripeSeeds;  // scratch: each stripe's hysteresis seeds
+  // scratch: each stripe's hysteresis seeds, the stack its edges grow from
+  std::vector<std::vector<cv::Point>> stripeSeeds;
   int stripes = 1;  // the stripes the last detectEdges split the frame into, reused by rethreshold
   // The allocations behind gray, dx, dy, edges, rowBlur, magnitude and columnSum, which are
   // views into them: they only grow, so search windows of varying size reuse them.

@@ -98,12 +98,13 @@ TEST_CASE("a frame of a size seen before reuses every edge buffer") {
   dockring::detectEdges(img, {}, &map);
   const void* buffers[] = {map.gray.data,  map.dx.data,      map.dy.data,
                            map.edges.data, map.rowBlur.data, map.magnitude.data};
-  const size_t stackCapacity = map.stack.capacity();
+  REQUIRE(!map.stripeSeeds.empty());
+  const size_t stackCapacity = map.stripeSeeds[0].capacity();
   dockring::detectEdges(img, {}, &map);
   const void* again[] = {map.gray.data,  map.dx.data,      map.dy.data,
                          map.edges.data, map.rowBlur.data, map.magnitude.data};
   for (int i = 0; i < 6; ++i) CHECK(buffers[i] == again[i]);
-  CHECK(map.stack.capacity() == stackCapacity);
+  CHECK(map.stripeSeeds[0].capacity() == stackCapacity);
 }
 
 namespace {
