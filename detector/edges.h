@@ -40,7 +40,7 @@ struct EdgeMap {
   // CV_32SC1 squared gradient magnitude, one pixel of zeros around; kept from detectEdges for
   // rethresholdEdges, which reads it instead of computing it again.
   cv::Mat magnitude;
-  cv::Mat columnSum;             // scratch: CV_32SC1, a row per stripe for the blur's vertical pass
+  cv::Mat columnSum;  // scratch: CV_32SC1, a row per stripe for the blur's vertical pass
   // scratch: each stripe's hysteresis seeds, the stack its edges grow from
   std::vector<std::vector<cv::Point>> stripeSeeds;
   int stripes = 1;  // the stripes the last detectEdges split the frame into, reused by rethreshold

@@ -1,5 +1,8 @@
 // The paper's failure cases, drawn by synth's hard yardstick renderer with exact truth: the ring
 // is found where a part of it is hidden, faint or tiny, and the hard negatives are never the ring.
+#include <utility>
+#include <vector>
+
 #include <catch2/catch.hpp>
 
 #include "detector/detector.h"
@@ -266,46 +269,53 @@ TEST_CASE("a tracked video keeps the ring while an arm crosses it, and says how 
   CHECK(leastSeen < 0.95);
 }
 
-TEST_CASE("a refit not tried again beside one that failed changes no answer", "[hard]") {
-  // Stills of the seed-1 yardstick (330 ring frames, then the ring-free ones) where several
-  // groups of one outline fit nearly the same ellipse and the refits their twins would repeat
-  // are skipped, ring frames of several conditions and ring-free ones. On 94 and 260 a
-  // tolerance of 40 px skips refits of other ellipses and changes the answer.
-  dockring::DetectorOptions exactRepeatsOnly;
-  exactRepeatsOnly.refit.repeatTolerance = 0;
-  dockring::EllipseDetector skipping, trying(exactRepeatsOnly);
-  int answers = 0;
+namespace {
+
+// The first answers of a default detector and of one with `other` options on stills of the
+// seed-1 yardstick (330 ring frames, then the ring-free ones) where several groups of one
+// outline fit nearly the same ellipse: ring frames of several conditions and ring-free ones.
+// Pairs where both answer; REQUIREs that both answer or neither.
+std::vector<std::pair<dockring::Ellipse, dockring::Ellipse>> refitStillAnswers(
+    const dockring::DetectorOptions& other) {
+  dockring::EllipseDetector byDefault, changed(other);
+  std::vector<std::pair<dockring::Ellipse, dockring::Ellipse>> answers;
   for (int index : {18, 23, 27, 35, 46, 51, 94, 260, 330, 336, 341, 346}) {
     const dockring::HardScene scene =
         dockring::renderHardScene(dockring::hardSceneSpec(1, index, 330));
-    const auto a = skipping.detect(scene.image, dockring::DetectMode::Ring);
-    const auto b = trying.detect(scene.image, dockring::DetectMode::Ring);
+    const auto a = byDefault.detect(scene.image, dockring::DetectMode::Ring);
+    const auto b = changed.detect(scene.image, dockring::DetectMode::Ring);
     REQUIRE(a.ellipses.size() == b.ellipses.size());
-    if (a.ellipses.empty()) continue;
-    ++answers;
-    CHECK(a.ellipses[0].ellipse.x == b.ellipses[0].ellipse.x);
-    CHECK(a.ellipses[0].ellipse.a == b.ellipses[0].ellipse.a);
+    if (!a.ellipses.empty()) answers.emplace_back(a.ellipses[0].ellipse, b.ellipses[0].ellipse);
   }
-  CHECK(answers >= 4);
+  return answers;
+}
+
+}  // namespace
+
+TEST_CASE("a refit not tried again beside one that failed changes no answer", "[hard]") {
+  // The refits the twins of a failed one would repeat are skipped. On 94 and 260 a tolerance
+  // of 40 px skips refits of other ellipses and changes the answer.
+  dockring::DetectorOptions exactRepeatsOnly;
+  exactRepeatsOnly.refit.repeatTolerance = 0;
+  const auto answers = refitStillAnswers(exactRepeatsOnly);
+  for (const auto& [skipping, trying] : answers) {
+    CHECK(skipping.x == trying.x);
+    CHECK(skipping.a == trying.a);
+  }
+  CHECK(answers.size() >= 4);
 }
 
 TEST_CASE("a refit not tried beside a candidate the look took keeps each answer", "[hard]") {
-  // Several groups of one outline: once one of them passed, the refits of the others would
-  // find it again. Skipping them moves an answer by a fraction of a pixel at most (the stills
-  // of the test above), and on seed 3's still 310 (a blob over half the ring) it keeps a
-  // refit of the blob's outline from outranking the ring.
+  // Once one group of an outline passed, the refits of the others would find it again.
+  // Skipping them moves an answer by a fraction of a pixel at most (the stills above), and on
+  // seed 3's still 310 (a blob over half the ring) it keeps a refit of the blob's outline from
+  // outranking the ring.
   dockring::DetectorOptions refitAll;
   refitAll.refit.takenTolerance = 0;
-  dockring::EllipseDetector skipping, trying(refitAll);
-  for (int index : {18, 23, 27, 35, 46, 51, 94, 260, 330, 336, 341, 346}) {
-    const dockring::HardScene scene =
-        dockring::renderHardScene(dockring::hardSceneSpec(1, index, 330));
-    const auto a = skipping.detect(scene.image, dockring::DetectMode::Ring);
-    const auto b = trying.detect(scene.image, dockring::DetectMode::Ring);
-    REQUIRE(a.ellipses.size() == b.ellipses.size());
-    if (a.ellipses.empty()) continue;
-    CHECK(dockring::ellipseIoU(a.ellipses[0].ellipse, b.ellipses[0].ellipse) > 0.98);
+  for (const auto& [skipping, trying] : refitStillAnswers(refitAll)) {
+    CHECK(dockring::ellipseIoU(skipping, trying) > 0.98);
   }
+  dockring::EllipseDetector skipping;
   const dockring::HardScene blob = dockring::renderHardScene(dockring::hardSceneSpec(3, 310, 330));
   REQUIRE(blob.truth.has_value());
   const auto found = skipping.detect(blob.image, dockring::DetectMode::Ring);
