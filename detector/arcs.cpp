@@ -73,12 +73,9 @@ void labelGradientQuadrants(const EdgeMap& edges, cv::Mat* storage, cv::Mat* lab
     const short* dx = edges.dx.ptr<short>(y);
     const short* dy = edges.dy.ptr<short>(y);
     uchar* l = labels->ptr<uchar>(y);
-    // Without branches on the gradient's signs, which are noise on texture.
     auto visit = [&](int x) {
       edgePixels->push_back({x, y});
-      const int down = dy[x] < 0, left = dx[x] < 0;
-      const int quadrant = 2 * down + (down ^ left);
-      l[x] = static_cast<uchar>((dx[x] != 0 && dy[x] != 0) ? quadrant + 1 : 0);
+      l[x] = static_cast<uchar>(gradientQuadrant(dx[x], dy[x]) + 1);
     };
     int x = 0;
     for (; x + 8 <= w; x += 8) {

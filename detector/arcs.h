@@ -88,11 +88,11 @@ struct ArcSet {
   std::vector<cv::Point> sortedComponent;  // the counting sort's output
 };
 
-// Eq. 1: 0..3 for quadrants I..IV, or -1 when dx or dy is zero.
+// Eq. 1: 0..3 for quadrants I..IV, or -1 when dx or dy is zero. Without branches on the signs,
+// which are noise on texture (the arcs' labelling calls it on every edge pixel).
 inline int gradientQuadrant(int dx, int dy) {
-  if (dx == 0 || dy == 0) return -1;
-  if (dy > 0) return dx > 0 ? 0 : 1;
-  return dx < 0 ? 2 : 3;
+  const int up = dy < 0, left = dx < 0;
+  return dx != 0 && dy != 0 ? 2 * up + (up ^ left) : -1;
 }
 
 // Eq. 2 and its magnitude: the signed distance of the farthest point of points[begin, end) from
