@@ -307,7 +307,7 @@ TEST_CASE("a refit not tried again beside one that failed changes no answer", "[
 
 TEST_CASE("a refit not tried beside a candidate the look took keeps each answer", "[hard]") {
   // Once one group of an outline passed, the refits of the others would find it again.
-  // Skipping them moves an answer by a fraction of a pixel at most (the stills above), and on
+  // Skipping them moves an answer by about a pixel at most (the stills above), and on
   // seed 3's still 310 (a blob over half the ring) it keeps a refit of the blob's outline from
   // outranking the ring.
   dockring::DetectorOptions refitAll;
