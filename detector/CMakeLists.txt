@@ -14,6 +14,7 @@ add_library(dockring_detector
   profile_search.cpp
   refinement.cpp
   selection.cpp
+  explained_selection.cpp
   thin_band.cpp
   tracking.cpp
   validation.cpp

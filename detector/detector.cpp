@@ -86,7 +86,8 @@ std::string AllModeOptions::Check() const {
   if (maxTriplets < 1) return "all.max_triplets must be >= 1";
   if (minArcLength < 3) return "all.min_arc_length must be >= 3";
   if (cornerMinStraight < 0) return "all.corner_min_straight must be >= 0";
-  return "";
+  if (!(sameFitTolerance >= 0)) return "all.same_fit_tolerance must be >= 0";
+  return explained.Check();
 }
 
 std::string SecondLookOptions::Check() const {
@@ -166,6 +167,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
     edgeOptions.cannyHigh = options_.all.cannyHigh;
     validation_.supportCosine = options_.all.supportCosine;
     grouping_.maxTriplets = options_.all.maxTriplets;
+    grouping_.pairBoundPerQuarter = options_.all.pairBoundPerQuarter;
   }
   search(image, edgeOptions, arcOptions, &result.ms, EdgePass::Detect);
   select(&result);
@@ -322,6 +324,13 @@ void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOption
 
 void EllipseDetector::select(Detection* result) {
   const auto t = Clock::now();
+  if (mode_ == DetectMode::All) {
+    keepExplaining(options_.selection, options_.all.explained, edges_, validation_, &candidates_,
+                   &explainedScratch_, &polygonScratch_);
+    result->ellipses.assign(candidates_.begin(), candidates_.end());
+    result->ms.validate += msSince(t);
+    return;
+  }
   keepDistinct(options_.selection, &candidates_, &polygonScratch_);
   if (mode_ == DetectMode::Ring) {
     if (options_.concentric.enabled) {
@@ -474,9 +483,20 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
     return false;
   }
   t = Clock::now();
+  const Polarity polarity = arcs_.arcs[ids[0]].polarity;
+  if (mode_ == DetectMode::All && options_.all.sameFitTolerance > 0) {
+    // Most groups of a clear outline fit the same ellipse; the selection would drop the copies.
+    for (const DetectedEllipse& taken : candidates_) {
+      if (taken.polarity == polarity &&
+          perimeterOffset(taken.ellipse, e) <= options_.all.sameFitTolerance) {
+        ms->validate += msSince(t);
+        return false;
+      }
+    }
+  }
   DetectedEllipse c;
   c.ellipse = e;
-  c.polarity = arcs_.arcs[ids[0]].polarity;
+  c.polarity = polarity;
   c.arcScore = arcScore(arcs_.points, ranges_, e, validation_.inlierDistance);
   bool accepted = false;
   if (c.arcScore > validation_.minArcScore) {

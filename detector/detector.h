@@ -16,6 +16,7 @@
 #include "detector/concentric.h"
 #include "detector/edges.h"
 #include "detector/ellipse_fit.h"
+#include "detector/explained_selection.h"
 #include "detector/grouping.h"
 #include "detector/profile_search.h"
 #include "detector/refinement.h"
@@ -97,6 +98,15 @@ struct AllModeOptions {
   // In place of arcs.corner_min_straight: 0 cuts at every corner, as before ring mode's change
   // (F 0.612 -> 0.608 on Prasad+, 0.527 -> 0.522 on Tableware with ring mode's 6).
   int cornerMinStraight = 0;
+  // In place of grouping.pair_bound_per_quarter: photos of textured scenes (Tableware) spent the
+  // whole pair bound on quarter I.
+  bool pairBoundPerQuarter = true;
+  // A group whose fit lies within this perimeter offset (pixels, perimeterOffset) of a candidate
+  // of its polarity already taken is not validated: a copy the selection would drop (5 % of the
+  // time on Prasad+, F on Prasad the same from 0 to 2, 0.002 lower at 4).
+  double sameFitTolerance = 2.0;
+  // Overlapping candidates told apart by the edge pixels they explain (explained_selection.h).
+  ExplainedSelectionOptions explained;
 
   std::string Check() const;
 };
@@ -293,6 +303,7 @@ class EllipseDetector {
   // some support but failed validation (SecondLookOptions::nearMissSupport).
   double largestNearMiss_ = 0;
   PolygonScratch polygonScratch_;
+  ExplainedScratch explainedScratch_;
   std::vector<uint8_t> sampleStates_;
   std::vector<double> partnerScratch_;
   // The coarse path: the reduced frame, its own detector (coarse off), the full-resolution refit;

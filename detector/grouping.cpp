@@ -179,12 +179,14 @@ bool pairCentre(const ArcSet& arcs, const Arc& first, const Arc& second, int sam
 namespace {
 
 void collectPairs(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch* s) {
-  int budget = o.maxPairs;
   for (auto& list : s->candidates) list.clear();
+  // One bound spent in quarter order, or each quarter its share (pairBoundPerQuarter).
+  int budget = o.maxPairs;
   for (int q = 0; q < 4; ++q) {
+    if (o.pairBoundPerQuarter) budget = (o.maxPairs + 3 - q) / 4;
     for (int i : s->byQuadrant[q]) {
       for (int j : s->byQuadrant[(q + 1) % 4]) {
-        if (budget <= 0) return;
+        if (budget <= 0) break;
         const Arc &a = arcs.arcs[i], &b = arcs.arcs[j];
         if (a.polarity != b.polarity) continue;
         if (!positionConstraint(a, b, o.positionTolerance)) continue;
@@ -192,6 +194,7 @@ void collectPairs(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch*
         --budget;
         s->candidates[q].push_back({i, j, Eigen::Vector2d::Zero(), ArcPair::Centre::Unknown});
       }
+      if (budget <= 0) break;
     }
   }
 }

@@ -28,6 +28,10 @@ struct GroupingOptions {
   double centreToleranceRelative = 0.3;
   // Bounds that keep clutter from making grouping combinatorial; longest arcs are tried first.
   int maxPairs = 4000;
+  // Whether each quarter gets a quarter of maxPairs. With one bound spent in quarter order (ring
+  // mode, whose bounds were set that way), a cluttered photo's pairs of quarter I can take it
+  // all, and then no triplet forms (it needs pairs of two quarters).
+  bool pairBoundPerQuarter = false;
   int maxTriplets = 600;
   // Pairs also fitted on their own (0 turns two-arc candidates off), longest arcs first.
   int maxPairFits = 400;

@@ -46,17 +46,22 @@ bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou, PolygonScratc
   return ellipseIoU(e1, e2, 32, scratch) >= iou;
 }
 
+void sortBestFirst(std::vector<DetectedEllipse>* candidates) {
+  // Equal qualities ordered by position so the order is the same on every run (std::sort, as
+  // stable_sort would allocate each frame).
+  std::sort(candidates->begin(), candidates->end(),
+            [](const DetectedEllipse& x, const DetectedEllipse& y) {
+              if (x.quality != y.quality) return x.quality > y.quality;
+              if (x.ellipse.x != y.ellipse.x) return x.ellipse.x < y.ellipse.x;
+              if (x.ellipse.y != y.ellipse.y) return x.ellipse.y < y.ellipse.y;
+              return x.ellipse.a < y.ellipse.a;
+            });
+}
+
 void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>* candidates,
                   PolygonScratch* scratch) {
   auto& c = *candidates;
-  // Best first; equal qualities ordered by position so the order is the same on every run
-  // (std::sort, as stable_sort would allocate each frame).
-  std::sort(c.begin(), c.end(), [](const DetectedEllipse& x, const DetectedEllipse& y) {
-    if (x.quality != y.quality) return x.quality > y.quality;
-    if (x.ellipse.x != y.ellipse.x) return x.ellipse.x < y.ellipse.x;
-    if (x.ellipse.y != y.ellipse.y) return x.ellipse.y < y.ellipse.y;
-    return x.ellipse.a < y.ellipse.a;
-  });
+  sortBestFirst(candidates);
   size_t kept = 0;
   for (size_t i = 0; i < c.size() && static_cast<int>(kept) < options.maxEllipses; ++i) {
     bool duplicate = false;

@@ -57,6 +57,9 @@ inline double candidateQuality(double arcScore, double support, double tightSupp
 bool sameEllipse(const Ellipse& e1, const Ellipse& e2, double iou,
                  PolygonScratch* scratch = nullptr);
 
+// Sorts by quality, best first (ties by position: the same order on every run).
+void sortBestFirst(std::vector<DetectedEllipse>* candidates);
+
 // Sorts by quality, best first, and drops every candidate that is the same ellipse as a better
 // one; at most maxEllipses remain.
 void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>* candidates,

@@ -40,7 +40,8 @@ namespace {
 
 // perimeterSupport over `samples` evenly spaced perimeter points.
 PerimeterSupport supportAt(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
-                           const ValidationOptions& o, double stopBelow, int samples) {
+                           const ValidationOptions& o, double stopBelow, int samples,
+                           std::vector<cv::Point>* backing = nullptr) {
   const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
   const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
   int inside = 0, hits = 0, tightHits = 0;
@@ -70,11 +71,15 @@ PerimeterSupport supportAt(const EdgeMap& edges, const Ellipse& e, Polarity pola
     if (backs(ix, iy)) {
       ++hits;
       ++tightHits;
+      if (backing) backing->emplace_back(ix, iy);
       continue;
     }
     bool hit = false;
     for (int dy = -r; dy <= r && !hit; ++dy) {
-      for (int dx = -r; dx <= r && !hit; ++dx) hit = backs(ix + dx, iy + dy);
+      for (int dx = -r; dx <= r && !hit; ++dx) {
+        hit = backs(ix + dx, iy + dy);
+        if (hit && backing) backing->emplace_back(ix + dx, iy + dy);
+      }
     }
     hits += hit;
   }
@@ -99,6 +104,13 @@ PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polari
     if (coarse.support < stopBelow - kCoarseMargin) return coarse;
   }
   return supportAt(edges, e, polarity, o, stopBelow, samples);
+}
+
+void backingPixels(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                   const ValidationOptions& o, std::vector<cv::Point>* out) {
+  out->clear();
+  const int samples = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
+  supportAt(edges, e, polarity, o, 0.0, samples, out);
 }
 
 }  // namespace dockring

@@ -73,4 +73,9 @@ struct PerimeterSupport {
 PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
                                   const ValidationOptions& options, double stopBelow = 0.0);
 
+// The edge pixels that back the perimeter samples of perimeterSupport (one per backed sample,
+// a pixel may repeat): what the ellipse explains of the edge map.
+void backingPixels(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
+                   const ValidationOptions& options, std::vector<cv::Point>* out);
+
 }  // namespace dockring

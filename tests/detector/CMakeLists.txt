@@ -14,6 +14,7 @@ set(DETECTOR_CORE_TESTS
   profile_search_test.cpp
   refinement_test.cpp
   selection_test.cpp
+  explained_selection_test.cpp
   thin_band_test.cpp
   tracking_test.cpp
   validation_test.cpp

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <random>
 
@@ -101,6 +102,34 @@ TEST_CASE("all mode finds several ellipses of both polarities, best first") {
   CHECK(dockring::matchEllipses(found, {dark, bright}).truePositives == 2);
   for (size_t i = 1; i < d.ellipses.size(); ++i) {
     CHECK(d.ellipses[i - 1].quality >= d.ellipses[i].quality);
+  }
+}
+
+TEST_CASE("all mode's answers are the same when fits beside a taken candidate are not validated") {
+  // Ellipses of both polarities, two of them a coin's concentric rims, in mild noise: many
+  // groups per outline, each fitting about the same ellipse.
+  cv::Mat img(360, 640, CV_8UC1, cv::Scalar(120));
+  dockring::test::fillEllipse(img, {150, 180, 90, 60, 0.2}, 20);
+  dockring::test::fillEllipse(img, {450, 170, 80, 60, 1.2}, 230);
+  dockring::test::fillEllipse(img, {450, 170, 66, 50, 1.2}, 150);
+  dockring::test::fillEllipse(img, {560, 300, 30, 22, 0.7}, 30);
+  dockring::test::fillEllipse(img, {300, 100, 40, 30, 0}, 40);  // two dark ones close by
+  dockring::test::fillEllipse(img, {300, 200, 35, 28, 0.3}, 40);
+  dockring::test::addNoise(img, 4, 9);
+  dockring::DetectorOptions every;
+  every.all.sameFitTolerance = 0;
+  dockring::EllipseDetector skipping, validatingAll(every);
+  const auto a = skipping.detect(img, DetectMode::All),
+             b = validatingAll.detect(img, DetectMode::All);
+  REQUIRE(b.ellipses.size() >= 6);
+  REQUIRE(a.ellipses.size() == b.ellipses.size());
+  // The same ellipses (the order of near-equal qualities may differ: another group's fit of an
+  // outline may be the one validated).
+  for (const auto& x : a.ellipses) {
+    const bool inB = std::any_of(b.ellipses.begin(), b.ellipses.end(), [&](const auto& y) {
+      return y.polarity == x.polarity && dockring::ellipseIoU(x.ellipse, y.ellipse) > 0.95;
+    });
+    CHECK(inB);
   }
 }
 
@@ -217,13 +246,15 @@ double allModeF(dockring::DatasetKind kind, const std::string& folder) {
 
 }  // namespace
 
-// Measured here 0.490 / 0.618 / 0.530; the bars sit a little below, above EDCircles' on each
-// set (0.409 / 0.559 / 0.339). Prasad is the set all mode was tuned on, the others were not.
-TEST_CASE("all mode on Prasad (IoU 0.8, one-to-one): F >= 0.48") {
-  CHECK(allModeF(dockring::DatasetKind::Prasad, "prasad") >= 0.48);
+// Measured here 0.500 / 0.649 / 0.587; the bars sit a little below, above AAMED's on each set
+// (0.494 / 0.611 / 0.527) and above this detector's before the selection by explained pixels
+// and the pair bound per quarter (0.490 / 0.618 / 0.530). Prasad is the set all mode was tuned
+// on, the others were not.
+TEST_CASE("all mode on Prasad (IoU 0.8, one-to-one): F >= 0.495") {
+  CHECK(allModeF(dockring::DatasetKind::Prasad, "prasad") >= 0.495);
 }
 
-TEST_CASE("all mode on Prasad+ and Tableware, not tuned on: F >= 0.60 and >= 0.51") {
-  CHECK(allModeF(dockring::DatasetKind::PrasadPlus, "prasad_plus") >= 0.60);
-  CHECK(allModeF(dockring::DatasetKind::Tableware, "tableware") >= 0.51);
+TEST_CASE("all mode on Prasad+ and Tableware, not tuned on: F >= 0.63 and >= 0.57") {
+  CHECK(allModeF(dockring::DatasetKind::PrasadPlus, "prasad_plus") >= 0.63);
+  CHECK(allModeF(dockring::DatasetKind::Tableware, "tableware") >= 0.57);
 }

@@ -190,3 +190,29 @@ TEST_CASE("pair centres found on demand: the same triplets and two-arc pairs as 
   CHECK(!want.empty());
   CHECK(have == want);
 }
+
+TEST_CASE("a pair bound per quarter leaves triplets where quarter I's pairs would take it all") {
+  // Twelve disks in a row: quarter I's arc of each disk pairs with quarter II's arcs of its
+  // own disk and of those to its left, so quarter I alone has more pairs than the bound.
+  cv::Mat img(120, 480, CV_8UC1, cv::Scalar(180));
+  for (int i = 0; i < 12; ++i) dockring::test::fillEllipse(img, {20.0 + 38 * i, 60, 15, 15, 0}, 40);
+  const auto s = dockring::test::edgesAndArcs(img);
+  dockring::GroupingOptions o;
+  o.maxPairs = 24;
+  dockring::GroupingScratch scratch;
+  const std::vector<dockring::ArcTriplet> shared = tripletsOf(s.arcs, o, &scratch);
+  INFO("quarter I pairs " << scratch.candidates[0].size());
+  CHECK(scratch.candidates[0].size() == 24);
+  CHECK(scratch.candidates[1].empty());
+  CHECK(shared.empty());
+
+  o.pairBoundPerQuarter = true;
+  const std::vector<dockring::ArcTriplet> perQuarter = tripletsOf(s.arcs, o, &scratch);
+  for (int q = 0; q < 4; ++q) CHECK(scratch.candidates[q].size() <= 6);
+  REQUIRE_FALSE(perQuarter.empty());
+  // Each triplet's arcs are of one disk.
+  for (const dockring::ArcTriplet& t : perQuarter) {
+    const double x = s.arcs.arcs[t.arcs[0]].mid.x();
+    for (int id : t.arcs) CHECK(std::abs(s.arcs.arcs[id].mid.x() - x) < 30);
+  }
+}

@@ -1,0 +1,47 @@
+// All-ellipses mode's uniqueness by the edge pixels each ellipse explains. Two fits of one
+// outline are backed by the same pixels; two concentric rims (a coin's, a plate's) overlap by
+// IoU 0.7-0.8 and are backed by different ones. An overlap alone cannot tell them apart.
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "detector/edges.h"
+#include "detector/selection.h"
+#include "detector/validation.h"
+
+namespace dockring {
+
+struct ExplainedSelectionOptions {
+  // Candidates overlapping a better kept one by at least this IoU face the explained-pixels test
+  // (tuned on Prasad, as the two below: F 0.502 against 0.501 at 0.5 and 0.495 at 0.7).
+  double overlapIoU = 0.6;
+  // ...and are kept when at least this share of the pixels backing them is not yet explained
+  // by the ellipses kept before them (0.7 and 0.9 scored a little lower).
+  double minUnexplainedShare = 0.8;
+  // Candidates overlapping a kept one by at least this IoU are the same ellipse whatever backs
+  // them: the two edges of a thin drawn outline are 1-2 px apart, and so are their fits.
+  double duplicateIoU = 0.8;
+
+  std::string Check() const;
+};
+
+// Buffers kept between frames.
+struct ExplainedScratch {
+  cv::Mat explained;                // pixels backing a kept ellipse: 1
+  std::vector<cv::Point> backing;   // one candidate's backing pixels
+  std::vector<cv::Point> marked;    // every pixel set in `explained`, to clear it again
+  std::vector<char> explainedKept;  // per kept candidate: its pixels are marked
+  std::vector<int> overlapping;     // the kept candidates one candidate overlaps
+};
+
+// Sorts best first and keeps, in that order, each candidate with support at least
+// selection.minSupportAll that overlaps no kept one by overlapIoU, or that does and is backed
+// mostly by pixels no kept one explains; at most selection.maxEllipses.
+void keepExplaining(const SelectionOptions& selection, const ExplainedSelectionOptions& options,
+                    const EdgeMap& edges, const ValidationOptions& validation,
+                    std::vector<DetectedEllipse>* candidates, ExplainedScratch* scratch,
+                    PolygonScratch* polygons);
+
+}  // namespace dockring
