@@ -125,6 +125,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"all", "duplicate_iou", &o.all.explained.duplicateIoU},
       {"all", "pair_bound_per_quarter", &o.all.pairBoundPerQuarter},
       {"all", "same_fit_tolerance", &o.all.sameFitTolerance},
+      {"all", "min_arc_inlier_share", &o.all.minArcInlierShare},
       {"concentric", "enabled", &o.concentric.enabled},
       {"concentric", "outer_min", &o.concentric.outerMin},
       {"concentric", "outer_max", &o.concentric.outerMax},

@@ -87,6 +87,9 @@ std::string AllModeOptions::Check() const {
   if (minArcLength < 3) return "all.min_arc_length must be >= 3";
   if (cornerMinStraight < 0) return "all.corner_min_straight must be >= 0";
   if (!(sameFitTolerance >= 0)) return "all.same_fit_tolerance must be >= 0";
+  if (!(minArcInlierShare >= 0 && minArcInlierShare <= 1)) {
+    return "all.min_arc_inlier_share must be in [0, 1]";
+  }
   return explained.Check();
 }
 
@@ -499,7 +502,12 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
   c.polarity = polarity;
   c.arcScore = arcScore(arcs_.points, ranges_, e, validation_.inlierDistance);
   bool accepted = false;
-  if (c.arcScore > validation_.minArcScore) {
+  // All mode: a bridge across two objects fits most points of its long arcs and few of the
+  // short one, and eq. 12 over all the points still passes it.
+  const bool eachArcOn = mode_ != DetectMode::All || options_.all.minArcInlierShare <= 0 ||
+                         worstArcScore(arcs_.points, ranges_, e, validation_.inlierDistance) >=
+                             options_.all.minArcInlierShare;
+  if (eachArcOn && c.arcScore > validation_.minArcScore) {
     bool supported = mode_ == DetectMode::Ring && options_.visible.enabled
                          ? ringSupported(e, count, &c)
                          : wholeSupported(e, count, &c);

@@ -101,6 +101,10 @@ struct AllModeOptions {
   // In place of grouping.pair_bound_per_quarter: photos of textured scenes (Tableware) spent the
   // whole pair bound on quarter I.
   bool pairBoundPerQuarter = true;
+  // Each arc of a group needs this share of its own points within validation.inlier_distance
+  // of the fit (0: off): a bridge across two objects fits the long arcs and not the short one
+  // (tuned on Prasad: F 0.5017 at 0.6, 0.5014 at 0.4 to 0.55 and off, 0.5011 at 0.65).
+  double minArcInlierShare = 0.6;
   // A group whose fit lies within this perimeter offset (pixels, perimeterOffset) of a candidate
   // of its polarity already taken is not validated: a copy the selection would drop (5 % of the
   // time on Prasad+, F on Prasad the same from 0 to 2, 0.002 lower at 4).

@@ -36,6 +36,23 @@ double arcScore(const std::vector<cv::Point>& points,
   return total > 0 ? double(inliers) / total : 0.0;
 }
 
+double worstArcScore(const std::vector<cv::Point>& points,
+                     const std::vector<std::pair<int, int>>& ranges, const Ellipse& e,
+                     double inlierDistance) {
+  if (ranges.empty()) return 0.0;
+  const EllipseFrame frame(e);
+  double worst = 1.0;
+  for (const auto& [b, end] : ranges) {
+    if (end <= b) return 0.0;
+    int inliers = 0;
+    for (int i = b; i < end; ++i) {
+      if (std::abs(frame.rayDistance(points[i].x, points[i].y)) < inlierDistance) ++inliers;
+    }
+    worst = std::min(worst, double(inliers) / (end - b));
+  }
+  return worst;
+}
+
 namespace {
 
 // perimeterSupport over `samples` evenly spaced perimeter points.

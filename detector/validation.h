@@ -39,6 +39,11 @@ double arcScore(const std::vector<cv::Point>& points,
                 const std::vector<std::pair<int, int>>& ranges, const Ellipse& e,
                 double inlierDistance);
 
+// The lowest of eq. 12 over each arc of `ranges` alone (0 for no arcs).
+double worstArcScore(const std::vector<cv::Point>& points,
+                     const std::vector<std::pair<int, int>>& ranges, const Ellipse& e,
+                     double inlierDistance);
+
 // True when edge pixel (x, y) backs a perimeter point of outward unit normal `normal`: it is an
 // edge pixel whose gradient, signed by the polarity, lies within acos(cosine) of the normal.
 inline bool backsPerimeter(const EdgeMap& edges, int x, int y, double nx, double ny,

@@ -24,6 +24,21 @@ TEST_CASE("eq. 12: points of the ellipse score 1, points of another ellipse scor
   CHECK(dockring::arcScore(pts, {{0, 400}}, bigger, 2.0) < 0.1);
 }
 
+TEST_CASE("a bridge's short arc off the ellipse fails the per-arc score that eq. 12 passes") {
+  // Two long arcs of one ellipse (quarters of 100 points each) and a short arc of 30 points of
+  // a neighbouring object: eq. 12 over all 230 points is 200 / 230, above T_s = 0.8.
+  const Ellipse e{200, 150, 80, 50, 0.4}, neighbour{330, 170, 40, 30, 0};
+  std::vector<cv::Point> pts = ellipsePixels(e);  // 400 points around e
+  const std::vector<cv::Point> other = ellipsePixels(neighbour);
+  pts.insert(pts.end(), other.begin(), other.begin() + 30);
+  const std::vector<std::pair<int, int>> bridge = {{0, 100}, {100, 200}, {400, 430}};
+  CHECK(dockring::arcScore(pts, bridge, e, 2.0) > 0.8);
+  CHECK(dockring::worstArcScore(pts, bridge, e, 2.0) < 0.1);
+  // Three arcs of the ellipse itself: each scores 1.
+  CHECK(dockring::worstArcScore(pts, {{0, 100}, {100, 200}, {250, 280}}, e, 2.0) == Approx(1.0));
+  CHECK(dockring::worstArcScore(pts, {}, e, 2.0) == 0.0);
+}
+
 TEST_CASE("a perfect drawn ellipse has perimeter support near 1; a shifted one does not") {
   const Ellipse e{200, 150, 80, 50, 0.4};
   const cv::Mat img = dockring::test::ellipseImage({400, 300}, e, 40, 200);
