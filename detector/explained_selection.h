@@ -3,6 +3,7 @@
 // IoU 0.7-0.8 and are backed by different ones. An overlap alone cannot tell them apart.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -15,7 +16,7 @@ namespace dockring {
 
 struct ExplainedSelectionOptions {
   // Candidates overlapping a better kept one by at least this IoU face the explained-pixels test
-  // (tuned on Prasad, as the two below: F 0.502 against 0.501 at 0.5 and 0.495 at 0.7).
+  // (tuned on Prasad, as the two below: F 0.502, 0.501 at 0.5; docs/all-ellipses.md).
   double overlapIoU = 0.6;
   // ...and are kept when at least this share of the pixels backing them is not yet explained
   // by the ellipses kept before them (0.7 and 0.9 scored a little lower).
@@ -37,8 +38,10 @@ struct ExplainedScratch {
 };
 
 // Sorts best first and keeps, in that order, each candidate with support at least
-// selection.minSupportAll that overlaps no kept one by overlapIoU, or that does and is backed
-// mostly by pixels no kept one explains; at most selection.maxEllipses.
+// selection.minSupportAll that overlaps no kept one by overlapIoU, or overlaps some (none by
+// duplicateIoU) and is backed mostly by pixels that none of those explains; at most
+// selection.maxEllipses. A kept ellipse's pixels are gathered when a later candidate first
+// overlaps it.
 void keepExplaining(const SelectionOptions& selection, const ExplainedSelectionOptions& options,
                     const EdgeMap& edges, const ValidationOptions& validation,
                     std::vector<DetectedEllipse>* candidates, ExplainedScratch* scratch,
