@@ -500,16 +500,13 @@ bool EllipseDetector::evaluateGroup(const int* ids, int count, StageTimes* ms) {
   DetectedEllipse c;
   c.ellipse = e;
   c.polarity = polarity;
-  c.arcScore = arcScore(arcs_.points, ranges_, e, validation_.inlierDistance);
+  double worstArc = 0.0;
+  c.arcScore = arcScore(arcs_.points, ranges_, e, validation_.inlierDistance, &worstArc);
   bool accepted = false;
   // All mode: a bridge across two objects fits most points of its long arcs and few of the
   // short one, and eq. 12 over all the points still passes it.
-  auto eachArcOn = [&] {
-    return mode_ != DetectMode::All || options_.all.minArcInlierShare <= 0 ||
-           worstArcScore(arcs_.points, ranges_, e, validation_.inlierDistance) >=
-               options_.all.minArcInlierShare;
-  };
-  if (c.arcScore > validation_.minArcScore && eachArcOn()) {
+  const bool eachArcOn = mode_ != DetectMode::All || worstArc >= options_.all.minArcInlierShare;
+  if (c.arcScore > validation_.minArcScore && eachArcOn) {
     bool supported = mode_ == DetectMode::Ring && options_.visible.enabled
                          ? ringSupported(e, count, &c)
                          : wholeSupported(e, count, &c);

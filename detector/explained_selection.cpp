@@ -35,10 +35,9 @@ void keepExplaining(const SelectionOptions& selection, const ExplainedSelectionO
   if (explained.size() != edges.edges.size()) {
     explained = cv::Mat::zeros(edges.edges.size(), CV_8UC1);
   }
-  // Marks the pixels backing `e` as explained.
-  auto explain = [&](const DetectedEllipse& e, bool backingKnown) {
-    if (!backingKnown) backingPixels(edges, e.ellipse, e.polarity, validation, &scratch->backing);
-    for (const cv::Point& p : scratch->backing) {
+  // Marks `pixels` as explained.
+  auto explain = [&](const std::vector<cv::Point>& pixels) {
+    for (const cv::Point& p : pixels) {
       uchar& m = explained.at<uchar>(p);
       if (!m) scratch->marked.push_back(p);
       m = 1;
@@ -62,12 +61,14 @@ void keepExplaining(const SelectionOptions& selection, const ExplainedSelectionO
     if (duplicate) continue;
     if (!overlapping.empty()) {
       for (int k : overlapping) {
-        if (!explainedKept[k]) explain(c[k], false);
+        if (explainedKept[k]) continue;
+        backingPixels(edges, c[k].ellipse, c[k].polarity, validation, &scratch->backing);
+        explain(scratch->backing);
         explainedKept[k] = 1;
       }
       backingPixels(edges, c[i].ellipse, c[i].polarity, validation, &scratch->backing);
       if (unexplainedShare(explained, scratch->backing) < options.minUnexplainedShare) continue;
-      explain(c[i], true);
+      explain(scratch->backing);
       explainedKept[kept] = 1;
     }
     c[kept++] = c[i];

@@ -24,36 +24,29 @@ std::string ValidationOptions::Check() const {
 
 double arcScore(const std::vector<cv::Point>& points,
                 const std::vector<std::pair<int, int>>& ranges, const Ellipse& e,
-                double inlierDistance) {
+                double inlierDistance, double* worstArc) {
   const EllipseFrame frame(e);
   int total = 0, inliers = 0;
+  double worst = ranges.empty() ? 0.0 : 1.0;
   for (const auto& [b, end] : ranges) {
+    int arcInliers = 0;
     for (int i = b; i < end; ++i) {
-      ++total;
-      if (std::abs(frame.rayDistance(points[i].x, points[i].y)) < inlierDistance) ++inliers;
+      if (std::abs(frame.rayDistance(points[i].x, points[i].y)) < inlierDistance) ++arcInliers;
     }
+    total += end - b;
+    inliers += arcInliers;
+    worst = std::min(worst, end > b ? double(arcInliers) / (end - b) : 0.0);
   }
+  if (worstArc) *worstArc = worst;
   return total > 0 ? double(inliers) / total : 0.0;
 }
 
-double worstArcScore(const std::vector<cv::Point>& points,
-                     const std::vector<std::pair<int, int>>& ranges, const Ellipse& e,
-                     double inlierDistance) {
-  if (ranges.empty()) return 0.0;
-  const EllipseFrame frame(e);
-  double worst = 1.0;
-  for (const auto& [b, end] : ranges) {
-    if (end <= b) return 0.0;
-    int inliers = 0;
-    for (int i = b; i < end; ++i) {
-      if (std::abs(frame.rayDistance(points[i].x, points[i].y)) < inlierDistance) ++inliers;
-    }
-    worst = std::min(worst, double(inliers) / (end - b));
-  }
-  return worst;
-}
-
 namespace {
+
+// About one perimeter sample per pixel.
+int perimeterSamples(const Ellipse& e) {
+  return std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
+}
 
 // perimeterSupport over `samples` evenly spaced perimeter points.
 PerimeterSupport supportAt(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
@@ -111,7 +104,7 @@ PerimeterSupport supportAt(const EdgeMap& edges, const Ellipse& e, Polarity pola
 
 PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
                                   const ValidationOptions& o, double stopBelow) {
-  const int samples = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
+  const int samples = perimeterSamples(e);
   // A quarter of the samples first: most candidates of a cluttered frame are far below the
   // bar, and a quarter of the work tells. Within reach of it, the full count decides.
   constexpr double kCoarseMargin = 0.15;
@@ -126,8 +119,7 @@ PerimeterSupport perimeterSupport(const EdgeMap& edges, const Ellipse& e, Polari
 void backingPixels(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
                    const ValidationOptions& o, std::vector<cv::Point>* out) {
   out->clear();
-  const int samples = std::clamp(static_cast<int>(ellipsePerimeter(e)), 16, 8192);
-  supportAt(edges, e, polarity, o, 0.0, samples, out);
+  supportAt(edges, e, polarity, o, 0.0, perimeterSamples(e), out);
 }
 
 }  // namespace dockring

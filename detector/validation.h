@@ -35,14 +35,11 @@ struct ValidationOptions {
 };
 
 // Eq. 12: share of the points of the given arcs whose |ray distance| (eq. 10) is below T_d.
+// With `worstArc`, also the lowest of that share over each arc alone (0 for no arcs or an empty
+// one), from the same pass.
 double arcScore(const std::vector<cv::Point>& points,
                 const std::vector<std::pair<int, int>>& ranges, const Ellipse& e,
-                double inlierDistance);
-
-// The lowest of eq. 12 over each arc of `ranges` alone (0 for no arcs).
-double worstArcScore(const std::vector<cv::Point>& points,
-                     const std::vector<std::pair<int, int>>& ranges, const Ellipse& e,
-                     double inlierDistance);
+                double inlierDistance, double* worstArc = nullptr);
 
 // True when edge pixel (x, y) backs a perimeter point of outward unit normal `normal`: it is an
 // edge pixel whose gradient, signed by the polarity, lies within acos(cosine) of the normal.

@@ -32,11 +32,14 @@ TEST_CASE("a bridge's short arc off the ellipse fails the per-arc score that eq.
   const std::vector<cv::Point> other = ellipsePixels(neighbour);
   pts.insert(pts.end(), other.begin(), other.begin() + 30);
   const std::vector<std::pair<int, int>> bridge = {{0, 100}, {100, 200}, {400, 430}};
-  CHECK(dockring::arcScore(pts, bridge, e, 2.0) > 0.8);
-  CHECK(dockring::worstArcScore(pts, bridge, e, 2.0) < 0.1);
+  double worst = -1;
+  CHECK(dockring::arcScore(pts, bridge, e, 2.0, &worst) > 0.8);
+  CHECK(worst < 0.1);
   // Three arcs of the ellipse itself: each scores 1.
-  CHECK(dockring::worstArcScore(pts, {{0, 100}, {100, 200}, {250, 280}}, e, 2.0) == Approx(1.0));
-  CHECK(dockring::worstArcScore(pts, {}, e, 2.0) == 0.0);
+  dockring::arcScore(pts, {{0, 100}, {100, 200}, {250, 280}}, e, 2.0, &worst);
+  CHECK(worst == Approx(1.0));
+  dockring::arcScore(pts, {}, e, 2.0, &worst);
+  CHECK(worst == 0.0);
 }
 
 TEST_CASE("a perfect drawn ellipse has perimeter support near 1; a shifted one does not") {
