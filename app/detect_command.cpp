@@ -1,5 +1,6 @@
 #include "app/detect_command.h"
 
+#include <chrono>
 #include <filesystem>
 #include <ostream>
 
@@ -10,6 +11,8 @@
 #include "app/config_file.h"
 #include "app/detection_json.h"
 #include "app/pose_json.h"
+#include "bench/peer_ring.h"
+#include "bench/stage_bench.h"
 #include "detector/detector.h"
 #include "detector/tracking.h"
 #include "ui/overlay.h"
@@ -76,6 +79,30 @@ void addPoses(const cv::Mat& image, const Detection& d, bool sequence, int frame
                  line);
 }
 
+// The peer's answer for one image as a detection line (ellipses best first as it lists them,
+// ms.total its own time).
+nlohmann::ordered_json peerLine(const std::string& path, const cv::Mat& image, bool all) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Ellipse> found;
+  if (all) {
+    found = edCirclesEllipses(image);
+  } else if (const auto ring = edCirclesRing(image)) {
+    found.push_back(*ring);
+  }
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  auto ellipses = nlohmann::ordered_json::array();
+  for (const Ellipse& e : found) {
+    DetectedEllipse d;
+    d.ellipse = e;
+    auto j = ellipseToJson(d);
+    ellipses.push_back(
+        {{"x", j["x"]}, {"y", j["y"]}, {"a", j["a"]}, {"b", j["b"]}, {"angle", j["angle"]}});
+  }
+  return {{"image", path},       {"width", image.cols},  {"height", image.rows},
+          {"peer", "edcircles"}, {"ellipses", ellipses}, {"ms", {{"total", ms}}}};
+}
+
 }  // namespace
 
 int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
@@ -92,6 +119,21 @@ int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
   if (args.track && args.all) {
     err << "dockring detect: --track follows the docking ring; it does not combine with --all\n";
     return 2;
+  }
+  if (!args.peer.empty()) {
+    if (args.peer != "edcircles") {
+      err << "dockring detect: unknown peer '" << args.peer << "' (edcircles)\n";
+      return 2;
+    }
+    if (!edCirclesAvailable()) {
+      err << "dockring detect: --peer edcircles needs OpenCV contrib (libopencv-contrib-dev), "
+             "absent from this build\n";
+      return 2;
+    }
+    if (args.track || !args.camera.empty() || !args.drawDir.empty()) {
+      err << "dockring detect: --peer does not combine with --track, --camera or --draw\n";
+      return 2;
+    }
   }
   std::optional<PoseTrack> poses;
   if (!openPoseTrack("detect", args.camera, args.ringRadius, err, &poses)) return 2;
@@ -117,6 +159,10 @@ int runDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
       continue;
     }
     if (scaled) err << "note: " << path << ": intrinsics scaled to the frame's size\n";
+    if (!args.peer.empty()) {
+      out << peerLine(path, image, args.all).dump() << "\n";
+      continue;
+    }
     const Detection d = args.track ? tracker.track(image) : detector.detect(image, mode);
     auto line = detectionToJson(path, image.cols, image.rows, d);
     if (args.track) line["search"] = trackSearchName(tracker.answeredBy());

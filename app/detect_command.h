@@ -17,6 +17,9 @@ struct DetectArgs {
   bool track = false;        // the images are a sequence: search around the last ring first
   std::string camera;        // calibration file: each ellipse gains its pose
   double ringRadius = 0;     // the ring's inner radius, metres (with camera)
+  // "edcircles": OpenCV contrib's EdgeDrawing answers instead of dockring (every ellipse with
+  // --all, else its largest dark-inside one), so `eval` scores the peer on the same images.
+  std::string peer;
   std::vector<std::string> images;
 };
 

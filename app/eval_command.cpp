@@ -40,14 +40,21 @@ int evalDataset(const EvalArgs& args, const DetectionsFile& file, std::ostream& 
     err << "dockring eval: " << error << "\n";
     return 2;
   }
+  const double shiftX = args.truthOffset.empty() ? 0.0 : args.truthOffset[0];
+  const double shiftY = args.truthOffset.empty() ? 0.0 : args.truthOffset[1];
   MatchCounts total;
   int missing = 0;
   std::vector<Eigen::Vector2d> offsets;
   for (const DatasetImage& image : set) {
     auto it = dets.find(fs::path(image.imagePath).filename().string());
     if (it == dets.end()) ++missing;
-    total += matchEllipses(it == dets.end() ? std::vector<Ellipse>{} : it->second, image.truth, 0.8,
-                           &offsets);
+    std::vector<Ellipse> truth = image.truth;
+    for (Ellipse& t : truth) {
+      t.x += shiftX;
+      t.y += shiftY;
+    }
+    total +=
+        matchEllipses(it == dets.end() ? std::vector<Ellipse>{} : it->second, truth, 0.8, &offsets);
   }
   std::vector<double> dx, dy;
   for (const Eigen::Vector2d& o : offsets) {
@@ -66,6 +73,7 @@ int evalDataset(const EvalArgs& args, const DetectionsFile& file, std::ostream& 
                                   {"recall", total.recall()},
                                   {"f_measure", total.fMeasure()},
                                   {"mean_total_ms", mean(file.totalMs)},
+                                  {"truth_offset", {shiftX, shiftY}},
                                   {"median_centre_offset", {offsetX, offsetY}}}
                .dump()
         << "\n";
@@ -74,8 +82,11 @@ int evalDataset(const EvalArgs& args, const DetectionsFile& file, std::ostream& 
         << total.detections << " detections, " << total.truePositives << " right (IoU >= 0.8)\n"
         << "precision " << total.precision() << "  recall " << total.recall() << "  F "
         << total.fMeasure() << "\n"
-        << "mean detection time " << mean(file.totalMs) << " ms per image (ms.total)\n"
-        << "median centre offset of the right ones (truth - detection) " << offsetX << ", "
+        << "mean detection time " << mean(file.totalMs) << " ms per image (ms.total)\n";
+    if (shiftX != 0 || shiftY != 0) {
+      out << "true centres moved by " << shiftX << ", " << shiftY << " px (--truth-offset)\n";
+    }
+    out << "median centre offset of the right ones (truth - detection) " << offsetX << ", "
         << offsetY << " px\n";
     if (missing > 0) out << "warning: " << missing << " images have no detections line\n";
   }
@@ -88,6 +99,17 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
   if (args.detections.empty() || (args.truth.empty() == args.dataset.empty())) {
     err << "dockring eval: give --detections and either --truth or --dataset NAME DIR\n";
     return 2;
+  }
+  if (!args.truthOffset.empty()) {
+    if (args.dataset.empty()) {
+      err << "dockring eval: --truth-offset applies to --dataset only\n";
+      return 2;
+    }
+    if (args.truthOffset.size() != 2 || !std::isfinite(args.truthOffset[0]) ||
+        !std::isfinite(args.truthOffset[1])) {
+      err << "dockring eval: --truth-offset needs two finite numbers, DX,DY\n";
+      return 2;
+    }
   }
   DetectionsFile file;
   std::string error;

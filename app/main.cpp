@@ -152,6 +152,8 @@ int main(int argc, char** argv) {
                      "Camera calibration (OpenCV or ROS YAML/XML): each ellipse gains its pose");
   detect->add_option("--ring-radius", detectArgs.ringRadius,
                      "Inner radius of the ring, metres (with --camera)");
+  detect->add_option("--peer", detectArgs.peer,
+                     "edcircles: OpenCV contrib's EDCircles answers instead, for eval to score");
   detect->add_option("images", detectArgs.images, "Image files");
 
   std::string demoOut = "dockring_demo.png";
@@ -169,6 +171,11 @@ int main(int argc, char** argv) {
                    "PNG: found rate by ring size and centre error by frame (a sequence), or "
                    "found rate per bin (a synth --hard yardstick)");
   eval->add_flag("--json", evalArgs.json, "Print the metrics as one JSON object");
+  eval->add_option("--truth-offset", evalArgs.truthOffset,
+                   "DX,DY added to the data set's true centres before scoring (Prasad's MATLAB "
+                   "pixel origin 1: -1,-1)")
+      ->delimiter(',')
+      ->expected(2);
 
   dockring::SynthArgs synthArgs;
   std::string synthSize = "640x480";

@@ -1,10 +1,12 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "app/demo_scene.h"
 #include "app/detect_command.h"
@@ -90,4 +92,39 @@ TEST_CASE("detect --track treats the images as a sequence and says where it sear
   args.all = true;
   CHECK(dockring::runDetect(args, out, err) == 2);
   CHECK(err.str().find("--track") != std::string::npos);
+}
+
+TEST_CASE("detect --peer edcircles gives the peer's ellipses as detection lines") {
+  cv::Mat image(240, 320, CV_8UC1, cv::Scalar(200));
+  cv::ellipse(image, {160, 120}, {70, 45}, 20, 0, 360, cv::Scalar(40), cv::FILLED, cv::LINE_AA);
+  REQUIRE(cv::imwrite("detect_test_peer.png", image));
+  const dockring::Ellipse drawn{160, 120, 70, 45, 20 * M_PI / 180};
+  dockring::DetectArgs args;
+  args.all = true;
+  args.peer = "edcircles";
+  args.images = {"detect_test_peer.png", "detect_test_missing.png"};
+  std::ostringstream out, err;
+  CHECK(dockring::runDetect(args, out, err) == 1);
+  const auto j = lines(out.str());
+  REQUIRE(j.size() == 2);
+  CHECK(j[0]["peer"] == "edcircles");
+  CHECK(j[0]["ms"].contains("total"));
+  double best = 0;
+  for (const auto& e : j[0]["ellipses"]) {
+    const dockring::Ellipse got{e["x"], e["y"], e["a"], e["b"], double(e["angle"]) * M_PI / 180};
+    best = std::max(best, dockring::ellipseIoU(got, drawn));
+  }
+  CHECK(best > 0.9);
+  CHECK(j[1]["error"] == "no such file");
+
+  args.peer = "aamed";
+  err.str("");
+  CHECK(dockring::runDetect(args, out, err) == 2);
+  CHECK(err.str().find("unknown peer 'aamed'") != std::string::npos);
+  args.peer = "edcircles";
+  args.drawDir = ".";
+  err.str("");
+  CHECK(dockring::runDetect(args, out, err) == 2);
+  CHECK(err.str().find("--peer does not combine with --track, --camera or --draw") !=
+        std::string::npos);
 }

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -72,4 +73,49 @@ TEST_CASE("eval --dataset scores a set and reports the matches' median centre of
   CHECK(j["precision"].get<double>() == Approx(0.5));
   CHECK(j["median_centre_offset"][0].get<double>() == Approx(1.0));
   CHECK(j["median_centre_offset"][1].get<double>() == Approx(1.0));
+}
+
+TEST_CASE("eval --truth-offset moves the true centres of a data set before matching") {
+  // A small ellipse annotated from pixel origin 1: 1 px right and down of its detection, which
+  // costs it IoU 0.8 unless the truth is moved back.
+  std::filesystem::create_directories("eval_shift/images");
+  std::filesystem::create_directories("eval_shift/gt");
+  std::ofstream("eval_shift/images/a.jpg") << "not read";
+  std::ofstream("eval_shift/gt/a.jpg.gt.txt") << "1\n11 11 5 5 0\n";
+  std::ofstream("eval_shift_dets.jsonl")
+      << R"({"image": "a.jpg", "ellipses": [{"x": 10, "y": 10, "a": 5, "b": 5, "angle": 0}]})"
+      << "\n";
+  dockring::EvalArgs args;
+  args.dataset = "prasad_plus";
+  args.datasetDir = "eval_shift";
+  args.detections = "eval_shift_dets.jsonl";
+  args.json = true;
+  std::ostringstream as, moved, err;
+  REQUIRE(dockring::runEval(args, as, err) == 0);
+  CHECK(nlohmann::json::parse(as.str())["true_positives"] == 0);
+  args.truthOffset = {-1, -1};
+  REQUIRE(dockring::runEval(args, moved, err) == 0);
+  const auto j = nlohmann::json::parse(moved.str());
+  CHECK(j["true_positives"] == 1);
+  CHECK(j["truth_offset"][0].get<double>() == Approx(-1.0));
+  CHECK(j["median_centre_offset"][0].get<double>() == Approx(0.0).margin(1e-9));
+}
+
+TEST_CASE("eval refuses a truth offset without a data set or with a bad value") {
+  std::ofstream("eval_offset_dets.jsonl") << "";
+  dockring::EvalArgs args;
+  args.truth = "eval_truth.jsonl";
+  args.detections = "eval_offset_dets.jsonl";
+  args.truthOffset = {-1, -1};
+  std::ostringstream out, err;
+  CHECK(dockring::runEval(args, out, err) == 2);
+  CHECK(err.str().find("--dataset only") != std::string::npos);
+  args = {};
+  args.dataset = "prasad";
+  args.datasetDir = ".";
+  args.detections = "eval_offset_dets.jsonl";
+  args.truthOffset = {-1, std::nan("")};
+  err.str("");
+  CHECK(dockring::runEval(args, out, err) == 2);
+  CHECK(err.str().find("two finite numbers") != std::string::npos);
 }
