@@ -123,6 +123,8 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"all", "overlap_iou", &o.all.explained.overlapIoU},
       {"all", "min_unexplained_share", &o.all.explained.minUnexplainedShare},
       {"all", "duplicate_iou", &o.all.explained.duplicateIoU},
+      {"all", "duplicate_offset", &o.all.explained.duplicateOffset},
+      {"all", "far_overlap_min_support", &o.all.explained.farOverlapMinSupport},
       {"all", "pair_bound_per_quarter", &o.all.pairBoundPerQuarter},
       {"all", "same_fit_tolerance", &o.all.sameFitTolerance},
       {"all", "min_arc_inlier_share", &o.all.minArcInlierShare},

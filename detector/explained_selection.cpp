@@ -7,6 +7,10 @@ std::string ExplainedSelectionOptions::Check() const {
   if (!(minUnexplainedShare >= 0 && minUnexplainedShare <= 1)) {
     return "all.min_unexplained_share must be in [0, 1]";
   }
+  if (!(duplicateOffset >= 0)) return "all.duplicate_offset must be >= 0";
+  if (!(farOverlapMinSupport >= 0 && farOverlapMinSupport <= 1)) {
+    return "all.far_overlap_min_support must be in [0, 1]";
+  }
   if (!(duplicateIoU >= overlapIoU && duplicateIoU <= 1)) {
     return "all.duplicate_iou must be in [all.overlap_iou, 1]";
   }
@@ -52,13 +56,16 @@ void keepExplaining(const SelectionOptions& selection, const ExplainedSelectionO
   for (size_t i = 0; i < c.size() && static_cast<int>(kept) < selection.maxEllipses; ++i) {
     if (c[i].support < selection.minSupportAll) continue;
     overlapping.clear();
-    bool duplicate = false;
+    bool duplicate = false, farOverlap = false;
     for (size_t k = 0; k < kept && !duplicate; ++k) {
       if (!sameEllipse(c[k].ellipse, c[i].ellipse, options.overlapIoU, polygons)) continue;
       overlapping.push_back(static_cast<int>(k));
-      duplicate = sameEllipse(c[k].ellipse, c[i].ellipse, options.duplicateIoU, polygons);
+      if (!sameEllipse(c[k].ellipse, c[i].ellipse, options.duplicateIoU, polygons)) continue;
+      duplicate = options.duplicateOffset <= 0 ||
+                  perimeterOffset(c[k].ellipse, c[i].ellipse) <= options.duplicateOffset;
+      farOverlap = !duplicate;
     }
-    if (duplicate) continue;
+    if (duplicate || (farOverlap && c[i].support < options.farOverlapMinSupport)) continue;
     if (!overlapping.empty()) {
       for (int k : overlapping) {
         if (explainedKept[k]) continue;

@@ -24,6 +24,14 @@ struct ExplainedSelectionOptions {
   // Candidates overlapping a kept one by at least this IoU are the same ellipse whatever backs
   // them: the two edges of a thin drawn outline are 1-2 px apart, and so are their fits.
   double duplicateIoU = 0.8;
+  // ...when their perimeters also lie within this many pixels (perimeterOffset, which counts
+  // both axes: about twice the gap between two concentric circles); farther apart they face the
+  // explained-pixels test too, since a large plate's rims 10 px apart overlap by IoU 0.9. 0: any
+  // offset, IoU alone decides. (Prasad: F 0.5067 at 8, 0.5075 at 12, 0.5036 at 16.)
+  double duplicateOffset = 12.0;
+  // A candidate that overlaps a kept one by duplicateIoU from farther than duplicateOffset
+  // needs at least this perimeter support as well (Prasad: 0.5070 at 0.6, 0.5064 at 0.75).
+  double farOverlapMinSupport = 0.7;
 
   std::string Check() const;
 };

@@ -111,3 +111,28 @@ TEST_CASE("candidates below all mode's support bar neither stay nor take another
   REQUIRE(k.size() == 1);
   CHECK(k[0].ellipse.x == 120.5);
 }
+
+TEST_CASE("a large plate's rims 10 px apart are two ellipses though they overlap by IoU 0.9") {
+  // Two bright rings on a dark plate: four edges, each rim's outer one dark-outside. The outer
+  // rims of radius 150 and 140 overlap by IoU 0.87, a copy by overlap alone.
+  const Ellipse rimA{200, 180, 150, 140, 0.3}, rimB{200, 180, 140, 130.5, 0.3};
+  REQUIRE(dockring::ellipseIoU(rimA, rimB) >= 0.8);
+  REQUIRE(dockring::perimeterOffset(rimA, rimB) > 12);
+  cv::Mat img(360, 400, CV_8UC1, cv::Scalar(40));
+  dockring::test::fillEllipse(img, rimA, 200);
+  dockring::test::fillEllipse(img, {200, 180, 146, 136, 0.3}, 40);
+  dockring::test::fillEllipse(img, rimB, 200);
+  dockring::test::fillEllipse(img, {200, 180, 136, 126.5, 0.3}, 40);
+  const std::vector<DetectedEllipse> k = kept(img, {candidate(rimA, Polarity::BrightInside, 0.9),
+                                                    candidate(rimB, Polarity::BrightInside, 0.85)});
+  REQUIRE(k.size() == 2);
+  CHECK(k[1].ellipse.a == 140);
+  // With the far rim's support under all.far_overlap_min_support it goes.
+  DetectedEllipse weak = candidate(rimB, Polarity::BrightInside, 0.85);
+  weak.support = 0.6;
+  CHECK(kept(img, {candidate(rimA, Polarity::BrightInside, 0.9), weak}).size() == 1);
+  // A second fit of rim A 1 px off is a copy whatever backs it.
+  CHECK(kept(img, {candidate(rimA, Polarity::BrightInside, 0.9),
+                   candidate({201, 180, 150, 140, 0.3}, Polarity::BrightInside, 0.85)})
+            .size() == 1);
+}
