@@ -9,6 +9,27 @@
 
 #include "app/eval_command.h"
 
+namespace {
+
+// A one-image set in Prasad+'s layout under `dir` with `truth` as its ground truth file, and
+// `detections` as the detection line; args to score it as JSON.
+dockring::EvalArgs oneImageSet(const std::string& dir, const std::string& truth,
+                               const std::string& detections) {
+  std::filesystem::create_directories(dir + "/images");
+  std::filesystem::create_directories(dir + "/gt");
+  std::ofstream(dir + "/images/a.jpg") << "not read";
+  std::ofstream(dir + "/gt/a.jpg.gt.txt") << truth;
+  std::ofstream(dir + "_dets.jsonl") << detections << "\n";
+  dockring::EvalArgs args;
+  args.dataset = "prasad_plus";
+  args.datasetDir = dir;
+  args.detections = dir + "_dets.jsonl";
+  args.json = true;
+  return args;
+}
+
+}  // namespace
+
 TEST_CASE("eval --truth scores a sequence and averages ms.total") {
   std::ofstream("eval_truth.jsonl")
       << R"({"image": "0000.png", "ellipse": {"x": 100, "y": 80, "a": 40, "b": 30, "angle": 10}})"
@@ -53,19 +74,10 @@ TEST_CASE("eval refuses a missing detections file and a bad data set name") {
 TEST_CASE("eval --dataset scores a set and reports the matches' median centre offset") {
   // A one-image set in Prasad+'s layout; its truth in degrees, the detection 1 px up and left of
   // it (as a set annotated from pixel origin 1 would show), and one false detection.
-  std::filesystem::create_directories("eval_set/images");
-  std::filesystem::create_directories("eval_set/gt");
-  std::ofstream("eval_set/images/a.jpg") << "not read";
-  std::ofstream("eval_set/gt/a.jpg.gt.txt") << "1\n101 81 40 30 10\n";
-  std::ofstream("eval_set_dets.jsonl")
-      << R"({"image": "a.jpg", "ellipses": [{"x": 100, "y": 80, "a": 40, "b": 30, "angle": 10},)"
-      << R"( {"x": 20, "y": 20, "a": 5, "b": 5, "angle": 0}], "ms": {"total": 2.0}})"
-      << "\n";
-  dockring::EvalArgs args;
-  args.dataset = "prasad_plus";
-  args.datasetDir = "eval_set";
-  args.detections = "eval_set_dets.jsonl";
-  args.json = true;
+  const dockring::EvalArgs args = oneImageSet(
+      "eval_set", "1\n101 81 40 30 10\n",
+      R"({"image": "a.jpg", "ellipses": [{"x": 100, "y": 80, "a": 40, "b": 30, "angle": 10},)"
+      R"( {"x": 20, "y": 20, "a": 5, "b": 5, "angle": 0}], "ms": {"total": 2.0}})");
   std::ostringstream out, err;
   REQUIRE(dockring::runEval(args, out, err) == 0);
   const auto j = nlohmann::json::parse(out.str());
@@ -78,18 +90,9 @@ TEST_CASE("eval --dataset scores a set and reports the matches' median centre of
 TEST_CASE("eval --truth-offset moves the true centres of a data set before matching") {
   // A small ellipse annotated from pixel origin 1: 1 px right and down of its detection, which
   // costs it IoU 0.8 unless the truth is moved back.
-  std::filesystem::create_directories("eval_shift/images");
-  std::filesystem::create_directories("eval_shift/gt");
-  std::ofstream("eval_shift/images/a.jpg") << "not read";
-  std::ofstream("eval_shift/gt/a.jpg.gt.txt") << "1\n11 11 5 5 0\n";
-  std::ofstream("eval_shift_dets.jsonl")
-      << R"({"image": "a.jpg", "ellipses": [{"x": 10, "y": 10, "a": 5, "b": 5, "angle": 0}]})"
-      << "\n";
-  dockring::EvalArgs args;
-  args.dataset = "prasad_plus";
-  args.datasetDir = "eval_shift";
-  args.detections = "eval_shift_dets.jsonl";
-  args.json = true;
+  dockring::EvalArgs args = oneImageSet(
+      "eval_shift", "1\n11 11 5 5 0\n",
+      R"({"image": "a.jpg", "ellipses": [{"x": 10, "y": 10, "a": 5, "b": 5, "angle": 0}]})");
   std::ostringstream as, moved, err;
   REQUIRE(dockring::runEval(args, as, err) == 0);
   CHECK(nlohmann::json::parse(as.str())["true_positives"] == 0);
