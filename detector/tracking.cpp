@@ -117,7 +117,10 @@ std::optional<cv::Rect> RingTracker::predictWindow(const Ellipse& p, cv::Size fr
 
 bool RingTracker::cheapWindow(const Ellipse& p, cv::Size frame) const {
   const std::optional<cv::Rect> window = predictWindow(p, frame);
-  return window && window->area() <= options_.maxCheapWindowShare * frame.area();
+  // A ring within the smallest window is too small for the quick look that follows a miss: its
+  // window is the one search that finds it before the full frame is searched.
+  const bool smallRing = options_.roiScale * p.a <= options_.minRoiSide / 2.0;
+  return window && (smallRing || window->area() <= options_.maxCheapWindowShare * frame.area());
 }
 
 bool RingTracker::sizeAgrees(double a, double predictedA) const {

@@ -76,8 +76,11 @@ struct TrackingOptions {
   ProfileSearchOptions profile = sparseFirstSearch();
   // The window is searched only when the normals backed at least this share of their fit (a
   // ring partly hidden does, a frame without the ring, most misses, does not), or when it
-  // covers at most maxCheapWindowShare of the frame: a small ring that moved further than
-  // predicted, whose window costs little to search even on a frame without it.
+  // covers at most maxCheapWindowShare of the frame, or the ring lies within the smallest
+  // window (minRoiSide): a small ring that moved further than predicted, whose window costs
+  // little to search even on a frame without it. (At 480x360 the smallest window with the last
+  // move's margin is 5-7 % of the frame, and a small jolted ring waited for the quick look,
+  // which cannot see it: docs/large-frames.md, 2026-12-24.)
   double minWindowSupport = 0.3;
   double maxCheapWindowShare = 0.05;
 

@@ -409,3 +409,23 @@ TEST_CASE("TrackingOptions::Check names bad fields") {
   CHECK(o.Check().find("profile_search.min_contrast") != std::string::npos);
   CHECK_THROWS_AS(dockring::RingTracker({}, o), std::invalid_argument);
 }
+
+TEST_CASE("a small ring the motion model overshoots is found in its window, not waited for") {
+  // A ring 9 px across the semi-major axis at 480x360: its window (the smallest, 96 px and the
+  // last move) covers over 5 % of the frame, and at the quick look's half scale the ring is too
+  // small to see. Thrown 28 px off its prediction, only the window finds it this frame.
+  dockring::RingTracker tracker;
+  Ellipse ring{200, 160, 9, 6, 0.3};
+  auto frame = [](const Ellipse& e) { return dockring::test::ringScene({480, 360}, e, 2, 5); };
+  for (int i = 0; i < 4; ++i, ring.x += 2) {
+    const auto d = tracker.track(frame(ring));
+    REQUIRE(d.ellipses.size() == 1);
+  }
+  REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
+  ring.x += 20;
+  ring.y -= 20;
+  const auto d = tracker.track(frame(ring));
+  CHECK(tracker.answeredBy() == TrackSearch::Window);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.8);
+}
