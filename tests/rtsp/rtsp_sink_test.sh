@@ -51,31 +51,47 @@ summary_field() {  # summary_field RUN WORDS: the number before WORDS on the run
 }
 
 # 1. Logins: none and a wrong one refused, the right one reads every frame sent; a second
-#    client killed mid-stream leaves the run and the first client going.
-start_run 240 one
-out=$(timeout 10 ffprobe -v error -rtsp_transport tcp "$url" 2>&1) && fail "no login was let in"
-echo "$out" | grep -q 401 || fail "no login: $out"
-out=$(timeout 10 ffprobe -v error -rtsp_transport tcp "rtsp://operator:wrong@${url#rtsp://}" 2>&1) &&
-  fail "a wrong password was let in"
-echo "$out" | grep -q 401 || fail "wrong password: $out"
-watch a udp
-sleep 1
-watch b udp  # on TCP, its stall could hold up the one stream both clients share
-b_pid=$!
-sleep 2
-kill -9 "$b_pid"
-wait "$run_pid" || fail "the run failed after a client was killed: $(tail -3 one.err)"
-sleep 1
-lines=$(wc -l < one.jsonl)
-[ "$lines" = 240 ] || fail "$lines detections lines, not 240, with a client killed"
-sent=$(summary_field one "frames sent")
-seen=$(frames_seen a)
-[ -n "$sent" ] && [ "$sent" -gt 100 ] ||
-  fail "frames sent: '$sent' ($(cat one.out)); client a: $(client_story a)"
-[ $((seen * 100)) -ge $((sent * 95)) ] && [ $((seen * 100)) -le $((sent * 105)) ] ||
-  fail "the client saw $seen frames of $sent sent; client a: $(client_story a)"
-clients=$(summary_field one clients)
-[ "$clients" -ge 2 ] || fail "clients counted: '$clients'"
+#    client killed mid-stream leaves the run and the first client going. Returns 2, having
+#    checked the logins and the run, when the stream took almost no frame: the gst-rtsp-server
+#    1.22.0 stall of docs/gstreamer.md (the server takes a client's first packets and no more,
+#    every later frame "dropped (slow client)"), seen under ASan on UDP too. The caller tries
+#    once more then; a second stall fails.
+logins_case() {  # logins_case NAME
+  start_run 240 "$1"
+  out=$(timeout 10 ffprobe -v error -rtsp_transport tcp "$url" 2>&1) && fail "no login was let in"
+  echo "$out" | grep -q 401 || fail "no login: $out"
+  out=$(timeout 10 ffprobe -v error -rtsp_transport tcp "rtsp://operator:wrong@${url#rtsp://}" 2>&1) &&
+    fail "a wrong password was let in"
+  echo "$out" | grep -q 401 || fail "wrong password: $out"
+  watch "$1.a" udp
+  sleep 1
+  watch "$1.b" udp  # on TCP, its stall could hold up the one stream both clients share
+  b_pid=$!
+  sleep 2
+  kill -9 "$b_pid"
+  wait "$run_pid" || fail "the run failed after a client was killed: $(tail -3 "$1.err")"
+  sleep 1
+  lines=$(wc -l < "$1.jsonl")
+  [ "$lines" = 240 ] || fail "$lines detections lines, not 240, with a client killed"
+  sent=$(summary_field "$1" "frames sent")
+  slow=$(summary_field "$1" "dropped (slow client)")
+  if [ -n "$sent" ] && [ "$sent" -le 10 ] && [ "${slow:-0}" -ge 100 ]; then
+    echo "stream stalled after $sent frames ($(grep '^output: rtsp' "$1.out"))"
+    return 2
+  fi
+  seen=$(frames_seen "$1.a")
+  [ -n "$sent" ] && [ "$sent" -gt 100 ] ||
+    fail "frames sent: '$sent' ($(cat "$1.out")); client a: $(client_story "$1.a")"
+  [ $((seen * 100)) -ge $((sent * 95)) ] && [ $((seen * 100)) -le $((sent * 105)) ] ||
+    fail "the client saw $seen frames of $sent sent; client a: $(client_story "$1.a")"
+  clients=$(summary_field "$1" clients)
+  [ "$clients" -ge 2 ] || fail "clients counted: '$clients'"
+}
+logins_case one || {
+  [ $? = 2 ] || exit 1
+  echo "the logins case once more"
+  logins_case one_again || fail "the stream stalled twice: $(grep '^output: rtsp' one_again.out)"
+}
 
 # 2. A client stopped (SIGSTOP) for 3 s, then let go on: the run keeps its rate and every frame.
 #    A client killed: the frames after it count as watched by none.
