@@ -92,13 +92,7 @@ nlohmann::ordered_json peerLine(const std::string& path, const cv::Mat& image, b
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   auto ellipses = nlohmann::ordered_json::array();
-  for (const Ellipse& e : found) {
-    DetectedEllipse d;
-    d.ellipse = e;
-    auto j = ellipseToJson(d);
-    ellipses.push_back(
-        {{"x", j["x"]}, {"y", j["y"]}, {"a", j["a"]}, {"b", j["b"]}, {"angle", j["angle"]}});
-  }
+  for (const Ellipse& e : found) ellipses.push_back(ellipseGeometryToJson(e));
   return {{"image", path},       {"width", image.cols},  {"height", image.rows},
           {"peer", "edcircles"}, {"ellipses", ellipses}, {"ms", {{"total", ms}}}};
 }

@@ -11,26 +11,33 @@ double rounded(double v) {
 }
 }  // namespace
 
-nlohmann::ordered_json ellipseToJson(const DetectedEllipse& d) {
-  const Ellipse e = canonicalEllipse(d.ellipse);
+nlohmann::ordered_json ellipseGeometryToJson(const Ellipse& ellipse) {
+  const Ellipse e = canonicalEllipse(ellipse);
   double degrees = e.angleRad * 180.0 / M_PI;
   if (rounded(degrees) >= 180.0) degrees = 0.0;
   return {{"x", rounded(e.x)},
           {"y", rounded(e.y)},
           {"a", rounded(e.a)},
           {"b", rounded(e.b)},
-          {"angle", rounded(degrees)},
-          {"score", rounded(d.quality)},
-          {"arc_score", rounded(d.arcScore)},
-          {"support", rounded(d.support)},
-          {"polarity", d.polarity == Polarity::DarkInside ? "dark_inside" : "bright_inside"},
-          {"visible_share", rounded(d.visibleShare)},
-          {"partner_scale", rounded(d.partnerScale)},
-          // The partner outside: the hatch's edge inside a ring face; inside: a band's outer edge.
-          {"boundary", d.partnerScale > 1   ? "hatch_edge"
-                       : d.partnerScale > 0 ? "band_outer"
-                                            : "unpaired"},
-          {"second_look", d.secondLook}};
+          {"angle", rounded(degrees)}};
+}
+
+nlohmann::ordered_json ellipseToJson(const DetectedEllipse& d) {
+  nlohmann::ordered_json j = ellipseGeometryToJson(d.ellipse);
+  const nlohmann::ordered_json evidence = {
+      {"score", rounded(d.quality)},
+      {"arc_score", rounded(d.arcScore)},
+      {"support", rounded(d.support)},
+      {"polarity", d.polarity == Polarity::DarkInside ? "dark_inside" : "bright_inside"},
+      {"visible_share", rounded(d.visibleShare)},
+      {"partner_scale", rounded(d.partnerScale)},
+      // The partner outside: the hatch's edge inside a ring face; inside: a band's outer edge.
+      {"boundary", d.partnerScale > 1   ? "hatch_edge"
+                   : d.partnerScale > 0 ? "band_outer"
+                                        : "unpaired"},
+      {"second_look", d.secondLook}};
+  for (const auto& field : evidence.items()) j[field.key()] = field.value();
+  return j;
 }
 
 nlohmann::ordered_json detectionToJson(const std::string& image, int width, int height,

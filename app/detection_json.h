@@ -9,7 +9,10 @@
 
 namespace dockring {
 
-// {"x","y","a","b","angle" (degrees, [0, 180)),"score","arc_score","support","polarity"}.
+// {"x","y","a","b","angle" (degrees, [0, 180))}: an ellipse alone, as a peer detector gives it.
+nlohmann::ordered_json ellipseGeometryToJson(const Ellipse& e);
+
+// The geometry above, then {"score","arc_score","support","polarity",...}.
 nlohmann::ordered_json ellipseToJson(const DetectedEllipse& e);
 
 // {"image","width","height","ellipses":[...],"ms":{...}}.
