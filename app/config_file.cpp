@@ -93,6 +93,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"coarse", "full_resolution_fallback", &o.coarse.fullResolutionFallback},
       {"coarse", "quick_look_pixels", &o.coarse.quickLookPixels},
       {"coarse", "quick_look_min_support", &o.coarse.quickLookMinSupport},
+      {"coarse", "tracked_quick_min_semi_axis", &o.coarse.trackedQuickMinSemiAxis},
       {"second_look", "enabled", &o.secondLook.enabled},
       {"second_look", "canny_low", &o.secondLook.cannyLow},
       {"second_look", "canny_high", &o.secondLook.cannyHigh},

@@ -82,11 +82,23 @@ std::string CoarseOptions::Check() const {
   if (!(quickLookMinSupport >= 0 && quickLookMinSupport <= 1)) {
     return "coarse.quick_look_min_support must be in [0, 1]";
   }
+  if (!(trackedQuickMinSemiAxis >= 8)) return "coarse.tracked_quick_min_semi_axis must be >= 8";
   return profile.Check();
 }
 
 bool EllipseDetector::quickLook(const cv::Mat& image, const cv::Mat& frame, int f, Detection* out,
                                 std::optional<std::pair<double, double>> trackedA) {
+  const auto t = Clock::now();
+  // From the reduced frame where there is one: a quarter of the pixels to read again.
+  reduceToGray(f > 1 ? frame : image, 2, &quickReduced_);
+  const double resizeMs = msSince(t);
+  const bool stands = quickLookAt(image, 2 * f, out, trackedA);
+  out->ms.edges += resizeMs;
+  return stands;
+}
+
+bool EllipseDetector::quickLookAt(const cv::Mat& image, int scale, Detection* out,
+                                  std::optional<std::pair<double, double>> trackedA) {
   if (!quickDetector_) {
     DetectorOptions quick = options_;
     quick.coarse.enabled = false;
@@ -98,20 +110,24 @@ bool EllipseDetector::quickLook(const cv::Mat& image, const cv::Mat& frame, int 
     quick.blurCorrection.enabled = false;
     quickDetector_ = std::make_unique<EllipseDetector>(quick);
   }
-  auto t = Clock::now();
-  // From the reduced frame where there is one: a quarter of the pixels to read again.
-  reduceToGray(f > 1 ? frame : image, 2, &quickReduced_);
-  const double resizeMs = msSince(t);
   quickDetector_->detect(quickReduced_, DetectMode::Ring, out);
-  out->ms.edges += resizeMs;
-  if (!quickRingStands(*out, quickReduced_.size(), 2 * f, trackedA)) return false;
+  if (!quickRingStands(*out, quickReduced_.size(), scale, trackedA)) return false;
   // Confirmed at full resolution: its refit along the normals must hold, nearly all round.
   quickRing_ = out->ellipses[0];
-  t = Clock::now();
-  const bool confirmed = refitAtFullResolution(image, 2 * f, &quickRing_) &&
+  const auto t = Clock::now();
+  const bool confirmed = refitAtFullResolution(image, scale, &quickRing_) &&
                          quickRing_.support >= options_.coarse.quickLookMinSupport;
   out->ms.refine += msSince(t);
   return confirmed;
+}
+
+int EllipseDetector::trackedQuickScale(cv::Size size, int scale, double minA) const {
+  const int minSide = std::min(size.width, size.height);
+  while (minA / (2 * scale) >= options_.coarse.trackedQuickMinSemiAxis &&
+         minSide / (2 * scale) >= 64) {
+    scale *= 2;
+  }
+  return scale;
 }
 
 bool EllipseDetector::quickLookFits(cv::Size size) const {
@@ -138,16 +154,26 @@ bool EllipseDetector::detectQuick(const cv::Mat& image, Detection* out,
   if (!detectable(image) || !options_.coarse.enabled) return false;
   const int f = reductionFactor(image.size(), options_.coarse.maxPixels);
   if (!quickLookFits({image.cols / f, image.rows / f})) return false;
-  const cv::Mat& frame = reducedFrame(image, f);
-  const double resizeMs = msSince(start);
-  const bool stands = quickLook(image, frame, f, out, trackedA);
-  out->ms.edges += resizeMs;
+  // A tracked ring many pixels across is looked for at its own scale, read sparsely: on a
+  // large frame without it, reading the frame was most of the look's cost.
+  const int scale = trackedA ? trackedQuickScale(image.size(), 2 * f, trackedA->first) : 2 * f;
+  bool stands = false;
+  if (scale > 2 * f) {
+    sampleToGray(image, scale, &quickReduced_);
+    out->ms.edges += msSince(start);
+    stands = quickLookAt(image, scale, out, trackedA);
+  } else {
+    const cv::Mat& frame = reducedFrame(image, f);
+    const double resizeMs = msSince(start);
+    stands = quickLook(image, frame, f, out, trackedA);
+    out->ms.edges += resizeMs;
+  }
   out->ellipses.clear();
   if (stands) {
     out->ellipses.push_back(quickRing_);
     arcs_.points = coarseProfile_.arcs.points;
     arcs_.arcs = coarseProfile_.arcs.arcs;
-    lastReduction_ = 2 * f;
+    lastReduction_ = scale;
   }
   out->ms.total = msSince(start);
   return stands;

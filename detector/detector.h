@@ -138,6 +138,11 @@ struct CoarseOptions {
   // ...and only when its refit at full resolution is backed along this share of its normals:
   // an ellipse the reduced scale made of a ring and a round occluder over it is not.
   double quickLookMinSupport = 0.9;
+  // A tracker's quick look (detectQuick with a size range) runs at the coarsest further halving
+  // that keeps the smallest ring of the range this many pixels in semi-major axis, each block
+  // read by its central pixels (sampleToGray): a ring 400 px across at 5 MP is looked for on a
+  // frame 16 times smaller. At least 8: the quick look's arcs need a ring that large.
+  double trackedQuickMinSemiAxis = 24.0;
   // The refit at full resolution; a ring whose refit fails (partly hidden) keeps the reduced
   // scale's ellipse, scaled up.
   ProfileSearchOptions profile;
@@ -262,6 +267,14 @@ class EllipseDetector {
   // itself), into `out`; true when its ring stands, confirmed and refitted into quickRing_.
   bool quickLook(const cv::Mat& image, const cv::Mat& frame, int f, Detection* out,
                  std::optional<std::pair<double, double>> trackedA = std::nullopt);
+  // The quick look's detection at quickReduced_, `image` reduced by `scale`, and its ring's
+  // confirmation at full resolution (quickLook's).
+  bool quickLookAt(const cv::Mat& image, int scale, Detection* out,
+                   std::optional<std::pair<double, double>> trackedA);
+  // The reduction, from `scale` on by powers of two, at which a tracked ring of semi-major axis
+  // at least `minA` (full resolution) keeps CoarseOptions::trackedQuickMinSemiAxis reduced
+  // pixels and a frame of `size` at least 64 on its short side.
+  int trackedQuickScale(cv::Size size, int scale, double minA) const;
   // True when the quick look's answer `quick`, on a frame of `size` that is the full one
   // reduced by `scale`, is taken (CoarseOptions; `trackedA` as detectQuick's).
   bool quickRingStands(const Detection& quick, cv::Size size, int scale,

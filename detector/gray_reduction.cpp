@@ -107,4 +107,35 @@ void reduceToGray(const cv::Mat& image, int f, cv::Mat* out, cv::Mat* scratch) {
   averageBlocks(*current, f, out);
 }
 
+void sampleToGray(const cv::Mat& image, int f, cv::Mat* out) {
+  const int channels = image.channels();
+  if (image.depth() != CV_8U || channels == 2 || channels > 4 || f < 2) {
+    reduceToGray(image, f, out);
+    return;
+  }
+  const cv::Size size(image.cols / f, image.rows / f);
+  out->create(size, CV_8UC1);
+  const int first = f / 2 - 1;  // the central 2 x 2 pixels' first row and column in a block
+  for (int y = 0; y < size.height; ++y) {
+    const uchar* r0 = image.ptr<uchar>(y * f + first) + first * channels;
+    const uchar* r1 = image.ptr<uchar>(y * f + first + 1) + first * channels;
+    uchar* o = out->ptr<uchar>(y);
+    const int stride = f * channels;
+    if (channels == 1) {
+      for (int x = 0; x < size.width; ++x) {
+        const int i = x * stride;
+        o[x] = static_cast<uchar>((r0[i] + r0[i + 1] + r1[i] + r1[i + 1] + 2) >> 2);
+      }
+      continue;
+    }
+    for (int x = 0; x < size.width; ++x) {
+      const int i = x * stride;
+      const int b = r0[i] + r0[i + channels] + r1[i] + r1[i + channels];
+      const int g = r0[i + 1] + r0[i + 1 + channels] + r1[i + 1] + r1[i + 1 + channels];
+      const int r = r0[i + 2] + r0[i + 2 + channels] + r1[i + 2] + r1[i + 2 + channels];
+      o[x] = static_cast<uchar>((b * kWeightB + g * kWeightG + r * kWeightR + 2048) >> 12);
+    }
+  }
+}
+
 }  // namespace dockring

@@ -13,4 +13,11 @@ namespace dockring {
 // of the exact block average; `scratch` holds the halves (a caller's, reused between frames).
 void reduceToGray(const cv::Mat& image, int f, cv::Mat* out, cv::Mat* scratch = nullptr);
 
+// `image` (8-bit gray, BGR or BGRA) reduced by f (a power of two, 2 or more) into gray `out`,
+// each f x f block by its central 2 x 2 pixels alone: 2 of every f rows are read, a fraction of
+// reduceToGray's cost on a large frame, with noise averaged over 4 pixels rather than f x f. For
+// a look at a ring many reduced pixels across (a tracker's look at its ring's scale), where the
+// frame's read is the cost. At f 2 it is reduceToGray's average. Other images: reduceToGray.
+void sampleToGray(const cv::Mat& image, int f, cv::Mat* out);
+
 }  // namespace dockring

@@ -12,6 +12,9 @@ std::string ProfileSearchOptions::Check() const {
   if (!(firstSampleSpacing >= sampleSpacing)) {
     return "profile_search.first_sample_spacing must be >= sample_spacing";
   }
+  if (firstMaxSamples < 24 || firstMaxSamples > 512) {
+    return "profile_search.first_max_samples must be in [24, 512]";
+  }
   if (!(minContrast > 0)) return "profile_search.min_contrast must be > 0";
   if (!(minSupport > 0 && minSupport <= 1)) return "profile_search.min_support must be in (0, 1]";
   if (!(minInsideShare > 0 && minInsideShare <= 1))
@@ -53,12 +56,12 @@ uint8_t quarterOf(const Eigen::Vector2d& n) {
 // Along each normal of `e`, the strongest edge of `polarity` within `range` pixels, into
 // scratch->points (and its quarter into scratch->quadrant).
 SearchCounts searchEdges(const LumaSampler& luma, cv::Size size, const Ellipse& e,
-                         Polarity polarity, int range, double spacing,
+                         Polarity polarity, int range, double spacing, int maxSamples,
                          const ProfileSearchOptions& o, ProfileScratch* s) {
   s->points.clear();
   s->quadrant.clear();
   SearchCounts counts;
-  counts.samples = std::clamp(static_cast<int>(ellipsePerimeter(e) / spacing), 24, kMaxSamples);
+  counts.samples = std::clamp(static_cast<int>(ellipsePerimeter(e) / spacing), 24, maxSamples);
   const int length = 2 * range + 3;  // s = -range - 1 ... range + 1
   s->profile.resize(length);
   const double maxX = size.width - 1.001, maxY = size.height - 1.001;
@@ -166,14 +169,14 @@ bool searchAlongNormals(const cv::Mat& image, const Ellipse& predicted, Polarity
   const LumaSampler luma(image);
   const int wide = std::clamp(static_cast<int>(std::ceil(range)), options.refineRange, kMaxRange);
   Ellipse first;
-  searchEdges(luma, image.size(), predicted, polarity, wide, options.firstSampleSpacing, options,
-              scratch);
+  searchEdges(luma, image.size(), predicted, polarity, wide, options.firstSampleSpacing,
+              options.firstMaxSamples, options, scratch);
   if (!fitTrimmed(scratch, validation.inlierDistance, &first) ||
       !acceptableShape(first, image.size(), fit)) {
     return false;
   }
   const SearchCounts counts = searchEdges(luma, image.size(), first, polarity, options.refineRange,
-                                          options.sampleSpacing, options, scratch);
+                                          options.sampleSpacing, kMaxSamples, options, scratch);
   if (counts.inside < options.minInsideShare * counts.samples) return false;
   Ellipse final;
   if (!fitTrimmed(scratch, validation.inlierDistance, &final) ||
@@ -214,7 +217,7 @@ int edgePointsAlongNormals(const cv::Mat& image, const Ellipse& found, Polarity 
   reserveOnce(scratch);
   const int reach = std::clamp(static_cast<int>(std::ceil(range)), 1, kMaxRange);
   searchEdges(LumaSampler(image), image.size(), found, polarity, reach, options.sampleSpacing,
-              options, scratch);
+              kMaxSamples, options, scratch);
   Ellipse fitted;
   if (scratch->points.size() < 6 || !fitTrimmed(scratch, inlierDistance, &fitted)) {
     scratch->kept.clear();

@@ -25,6 +25,10 @@ struct ProfileSearchOptions {
   // costs fewer answers on small rings (a band broken by 60 degrees was taken for the ring on 6
   // of 100 noise draws at 6 px, on none at 3 px), so only the tracker's search is sparser.
   double firstSampleSpacing = 3.0;
+  // ...and at most this many (24 to 512): the first fit of a large ring needs no more points to
+  // bring the final search within refine_range, and its profiles, up to 129 samples each, are
+  // most of a search's reading (512 of them on a 5 MP ring of semi-major axis 800 px).
+  int firstMaxSamples = 512;
   // Smallest rise of intensity across the boundary, I(s + 1) - I(s - 1) in gray levels, that
   // counts as an edge: about Canny's low threshold (60 on the Sobel scale) over four.
   double minContrast = 12.0;

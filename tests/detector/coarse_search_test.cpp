@@ -151,6 +151,35 @@ TEST_CASE("detectQuick answers what detect() answers where the quick look stands
         1);
 }
 
+TEST_CASE("a tracker's quick look at a large ring runs at the ring's own scale", "[coarse]") {
+  const Ellipse big{1224.4, 1020.7, 420.0, 330.0, 0.3};
+  const cv::Mat frame = test::ringScene(k5MP, big, 2.0, 4);
+  EllipseDetector detector;
+  Detection q;
+  // Without a size the quick look is at a quarter scale (5 MP is reduced by 2, the look by 2).
+  REQUIRE(detector.detectQuick(frame, &q));
+  CHECK(detector.lastReduction() == 4);
+  const Ellipse untracked = q.ellipses[0].ellipse;
+  // A track of 300 to 588 px: halved while its smallest ring keeps 24 px, to a reduction of 8.
+  REQUIRE(detector.detectQuick(frame, &q, std::make_pair(300.0, 588.0)));
+  CHECK(detector.lastReduction() == 8);
+  CHECK(centreError(q, big) < 0.3);
+  CHECK(std::abs(q.ellipses[0].ellipse.a - untracked.a) < 0.2);
+  // At 12 px, once more: 300 / 16 keeps 12 px, 300 / 32 would not.
+  DetectorOptions coarser;
+  coarser.coarse.trackedQuickMinSemiAxis = 12;
+  EllipseDetector near(coarser);
+  REQUIRE(near.detectQuick(frame, &q, std::make_pair(300.0, 588.0)));
+  CHECK(near.lastReduction() == 16);
+  CHECK(centreError(q, big) < 0.3);
+  // The same frame without the ring: nothing at the ring's scale either.
+  const cv::Mat empty = test::ringScene(k5MP, {-4000, -4000, 420, 330, 0.3}, 2.0, 4);
+  CHECK_FALSE(detector.detectQuick(empty, &q, std::make_pair(300.0, 588.0)));
+  CHECK(q.ellipses.empty());
+  coarser.coarse.trackedQuickMinSemiAxis = 7;
+  CHECK(coarser.Check().find("tracked_quick_min_semi_axis") != std::string::npos);
+}
+
 TEST_CASE("frames within coarse.max_pixels and no quick look take the direct path", "[coarse]") {
   const Ellipse truth{640.2, 480.7, 150.0, 100.0, 0.2};
   const cv::Mat frame = test::ringScene({1280, 960}, truth, 2.0, 3);

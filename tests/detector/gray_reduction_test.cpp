@@ -98,4 +98,40 @@ TEST_CASE("larger factors, reached by halving, stay within a grey level of one a
   for (int x : {0, 100, 249}) CHECK(out.at<uchar>(75, x) == x);
 }
 
+TEST_CASE("a frame sampled down reads each block's central 2 x 2 pixels", "[gray_reduction]") {
+  cv::Mat bgr(603, 1001, CV_8UC3);
+  cv::randu(bgr, 0, 256);
+  for (int f : {4, 8, 16}) {
+    cv::Mat sampled;
+    sampleToGray(bgr, f, &sampled);
+    REQUIRE(sampled.type() == CV_8UC1);
+    REQUIRE(sampled.size() == cv::Size(1001 / f, 603 / f));
+    // Each output pixel is the gray of the 2 x 2 pixels from (f/2 - 1, f/2 - 1) in its block.
+    double most = 0;
+    cv::Mat one;
+    for (int y = 0; y < sampled.rows; y += 7) {
+      for (int x = 0; x < sampled.cols; x += 5) {
+        reduceToGray(bgr(cv::Rect(x * f + f / 2 - 1, y * f + f / 2 - 1, 2, 2)), 2, &one);
+        most = std::max(most, std::abs(double(sampled.at<uchar>(y, x)) - one.at<uchar>(0, 0)));
+      }
+    }
+    INFO("f " << f);
+    CHECK(most <= 1);
+  }
+  // At f 2 the block is the 2 x 2 block: the same as the average.
+  cv::Mat two, average;
+  sampleToGray(bgr, 2, &two);
+  reduceToGray(bgr, 2, &average);
+  CHECK(maxDifference(two, average) <= 1);
+  // Gray and BGRA frames too.
+  cv::Mat gray, bgra, fromGray, fromBgra, fromBgr;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(bgr, bgra, cv::COLOR_BGR2BGRA);
+  sampleToGray(gray, 8, &fromGray);
+  sampleToGray(bgra, 8, &fromBgra);
+  sampleToGray(bgr, 8, &fromBgr);
+  CHECK(maxDifference(fromBgra, fromBgr) == 0);
+  CHECK(maxDifference(fromGray, fromBgr) <= 2);
+}
+
 }  // namespace dockring

@@ -139,6 +139,33 @@ TEST_CASE("ProfileSearchOptions::Check names bad fields") {
   o = {};
   o.firstSampleSpacing = o.sampleSpacing - 1;  // the wide search denser than the final one
   CHECK(o.Check().find("first_sample_spacing") != std::string::npos);
+  for (int bad : {23, 513}) {
+    o = {};
+    o.firstMaxSamples = bad;
+    CHECK(o.Check().find("first_max_samples") != std::string::npos);
+  }
+}
+
+TEST_CASE("a large ring's wide search with few samples ends where the full one does") {
+  // The final search is not capped: the answer is the same to a small fraction of a pixel.
+  const Ellipse ring{640, 480, 330, 250, 0.3};
+  const cv::Mat image = dockring::test::ringScene({1280, 960}, ring, 4, 2);
+  Ellipse predicted = ring;
+  predicted.x += 14;
+  predicted.y -= 10;
+  predicted.a *= 1.05;
+  dockring::ProfileScratch scratch;
+  DetectedEllipse full, capped;
+  dockring::ProfileSearchOptions o;
+  REQUIRE(dockring::searchAlongNormals(image, predicted, Polarity::DarkInside, 40, o, {}, {},
+                                       &scratch, &full));
+  o.firstMaxSamples = 24;
+  REQUIRE(dockring::searchAlongNormals(image, predicted, Polarity::DarkInside, 40, o, {}, {},
+                                       &scratch, &capped));
+  CHECK(std::hypot(capped.ellipse.x - full.ellipse.x, capped.ellipse.y - full.ellipse.y) < 0.05);
+  CHECK(std::abs(capped.ellipse.a - full.ellipse.a) < 0.05);
+  CHECK(std::hypot(full.ellipse.x - ring.x, full.ellipse.y - ring.y) < 0.3);
+  CHECK(capped.support >= 0.9);
 }
 
 TEST_CASE("edge points along the normals of a found ellipse lie on its boundary") {
