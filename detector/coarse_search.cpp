@@ -160,8 +160,9 @@ bool EllipseDetector::detectQuick(const cv::Mat& image, Detection* out,
   bool stands = false;
   if (scale > 2 * f) {
     sampleToGray(image, scale, &quickReduced_);
-    out->ms.edges += msSince(start);
-    stands = quickLookAt(image, scale, out, trackedA);
+    const double sampleMs = msSince(start);
+    stands = quickLookAt(image, scale, out, trackedA);  // its detection starts the stage times
+    out->ms.edges += sampleMs;
   } else {
     const cv::Mat& frame = reducedFrame(image, f);
     const double resizeMs = msSince(start);

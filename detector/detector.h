@@ -140,8 +140,9 @@ struct CoarseOptions {
   double quickLookMinSupport = 0.9;
   // A tracker's quick look (detectQuick with a size range) runs at the coarsest further halving
   // that keeps the smallest ring of the range this many pixels in semi-major axis, each block
-  // read by its central pixels (sampleToGray): a ring 400 px across at 5 MP is looked for on a
-  // frame 16 times smaller. At least 8: the quick look's arcs need a ring that large.
+  // read by its central pixels (sampleToGray): at 5 MP a track of semi-major axis 300 px or
+  // more is looked for at a reduction of 8, not 4. At least 8: the quick look's arcs need a
+  // ring that large.
   double trackedQuickMinSemiAxis = 24.0;
   // The refit at full resolution; a ring whose refit fails (partly hidden) keeps the reduced
   // scale's ellipse, scaled up.
