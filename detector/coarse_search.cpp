@@ -92,12 +92,13 @@ bool EllipseDetector::quickLook(const cv::Mat& image, const cv::Mat& frame, int 
   // From the reduced frame where there is one: a quarter of the pixels to read again.
   reduceToGray(f > 1 ? frame : image, 2, &quickReduced_);
   const double resizeMs = msSince(t);
-  const bool stands = quickLookAt(image, 2 * f, out, trackedA);
+  const bool stands = quickLookAt(image, quickReduced_, 2 * f, out, trackedA);
   out->ms.edges += resizeMs;
   return stands;
 }
 
-bool EllipseDetector::quickLookAt(const cv::Mat& image, int scale, Detection* out,
+bool EllipseDetector::quickLookAt(const cv::Mat& image, const cv::Mat& reduced, int scale,
+                                  Detection* out,
                                   std::optional<std::pair<double, double>> trackedA) {
   if (!quickDetector_) {
     DetectorOptions quick = options_;
@@ -110,8 +111,8 @@ bool EllipseDetector::quickLookAt(const cv::Mat& image, int scale, Detection* ou
     quick.blurCorrection.enabled = false;
     quickDetector_ = std::make_unique<EllipseDetector>(quick);
   }
-  quickDetector_->detect(quickReduced_, DetectMode::Ring, out);
-  if (!quickRingStands(*out, quickReduced_.size(), scale, trackedA)) return false;
+  quickDetector_->detect(reduced, DetectMode::Ring, out);
+  if (!quickRingStands(*out, reduced.size(), scale, trackedA)) return false;
   // Confirmed at full resolution: its refit along the normals must hold, nearly all round.
   quickRing_ = out->ellipses[0];
   const auto t = Clock::now();
@@ -159,9 +160,11 @@ bool EllipseDetector::detectQuick(const cv::Mat& image, Detection* out,
   const int scale = trackedA ? trackedQuickScale(image.size(), 2 * f, trackedA->first) : 2 * f;
   bool stands = false;
   if (scale > 2 * f) {
-    sampleToGray(image, scale, &quickReduced_);
+    // Into storage that only grows: the scale changes as the tracked ring grows.
+    viewInto(&sampledStorage_, {image.cols / scale, image.rows / scale}, CV_8UC1, &sampled_);
+    sampleToGray(image, scale, &sampled_);
     const double sampleMs = msSince(start);
-    stands = quickLookAt(image, scale, out, trackedA);  // its detection starts the stage times
+    stands = quickLookAt(image, sampled_, scale, out, trackedA);  // its detection starts the times
     out->ms.edges += sampleMs;
   } else {
     const cv::Mat& frame = reducedFrame(image, f);

@@ -268,9 +268,9 @@ class EllipseDetector {
   // itself), into `out`; true when its ring stands, confirmed and refitted into quickRing_.
   bool quickLook(const cv::Mat& image, const cv::Mat& frame, int f, Detection* out,
                  std::optional<std::pair<double, double>> trackedA = std::nullopt);
-  // The quick look's detection at quickReduced_, `image` reduced by `scale`, and its ring's
+  // The quick look's detection at `reduced`, `image` reduced by `scale`, and its ring's
   // confirmation at full resolution (quickLook's).
-  bool quickLookAt(const cv::Mat& image, int scale, Detection* out,
+  bool quickLookAt(const cv::Mat& image, const cv::Mat& reduced, int scale, Detection* out,
                    std::optional<std::pair<double, double>> trackedA);
   // The reduction, from `scale` on by powers of two, at which a tracked ring of semi-major axis
   // at least `minA` (full resolution) keeps CoarseOptions::trackedQuickMinSemiAxis reduced
@@ -327,7 +327,8 @@ class EllipseDetector {
   // The coarse path: the reduced frame, its own detector (coarse off), the full-resolution refit;
   // the quick look's frame and detector (the first look alone).
   cv::Mat reduced_, quickReduced_;
-  cv::Mat reductionScratch_;  // reduceToGray's halves on the way to reduced_
+  cv::Mat sampled_, sampledStorage_;  // a tracker's quick look at its ring's scale (sampleToGray)
+  cv::Mat reductionScratch_;          // reduceToGray's halves on the way to reduced_
   std::unique_ptr<EllipseDetector> coarseDetector_, quickDetector_;
   DetectedEllipse quickRing_;  // the quick look's ring, refitted at full resolution
   int lastReduction_ = 1;

@@ -144,4 +144,30 @@ TEST_CASE("after warm-up, the tracker allocates nothing per frame", "[allocation
   CHECK(n == 0);
 }
 
+TEST_CASE("a tracker's quick look allocates nothing as its ring's scale changes", "[allocation]") {
+  // A ring whose track range reduces by 16 and by 8 in turn (coarse.tracked_quick_min_semi_axis):
+  // each scale's frame is a view into storage that only grows.
+  cv::Mat frame(2048, 2448, CV_8UC1, cv::Scalar(70));
+  cv::ellipse(frame, cv::Point(1224, 1020), cv::Size(546, 429), 20, 0, 360, cv::Scalar(190), -1);
+  cv::ellipse(frame, cv::Point(1224, 1020), cv::Size(420, 330), 20, 0, 360, cv::Scalar(25), -1);
+  EllipseDetector detector(serialEdges());
+  Detection d;
+  const std::pair<double, double> wide(300.0, 588.0), narrow(400.0, 588.0);
+  for (int pass = 0; pass < 2; ++pass) {
+    detector.detectQuick(frame, &d, wide);
+    detector.detectQuick(frame, &d, narrow);
+  }
+  int found = 0;
+  const long n = allocationsOf([&] {
+    for (int k = 0; k < 3; ++k) {
+      found += detector.detectQuick(frame, &d, wide);
+      found += detector.lastReduction() == 8;
+      found += detector.detectQuick(frame, &d, narrow);
+      found += detector.lastReduction() == 16;
+    }
+  });
+  CHECK(found == 12);
+  CHECK(n == 0);
+}
+
 }  // namespace dockring
