@@ -19,6 +19,23 @@ double turnPerFrame(const Ellipse& before, const Ellipse& now, int gap) {
   return std::clamp(turn / gap, -0.5, 0.5);
 }
 
+// `last`, `gap` frames after `before`, carried `ahead` frames on at constant velocity and scale
+// rate per frame, the growth clamped against outliers.
+Ellipse extrapolated(const Ellipse& before, const Ellipse& last, int gap, int ahead) {
+  Ellipse p = last;
+  p.x += ahead * (last.x - before.x) / gap;
+  p.y += ahead * (last.y - before.y) / gap;
+  auto growth = [&](double now, double then) {
+    return std::pow(std::clamp(std::pow(now / then, 1.0 / gap), 0.8, 1.25), ahead);
+  };
+  p.a *= growth(last.a, before.a);
+  // The axes grow apart and the ellipse turns as the ring's tilt changes (20 degrees a frame
+  // on a fast approach): without that a tilted ring's boundary leaves the normals' reach.
+  p.b *= growth(last.b, before.b);
+  p.angleRad += ahead * turnPerFrame(before, last, gap);
+  return canonicalEllipse(p);
+}
+
 }  // namespace
 
 std::string TrackingOptions::Check() const {
@@ -57,6 +74,8 @@ RingTracker::RingTracker(const DetectorOptions& detector, const TrackingOptions&
 void RingTracker::reset() {
   last_.reset();
   beforeLast_.reset();
+  beforeJump_.reset();
+  lastOnCourse_ = false;
   gap_ = 1;
   missed_ = 0;
   sinceFullSearch_ = 0;
@@ -80,21 +99,16 @@ std::optional<Ellipse> RingTracker::predictRing(cv::Size frame) const {
   // track that misses is still looked for, for a few frames.
   if (!last_ || !beforeLast_ || missed_ > options_.coastFrames) return std::nullopt;
   if (!sameTrack(*beforeLast_, *last_, gap_, frame)) return std::nullopt;
-  // Constant velocity and constant scale rate per frame, carried over the frames missed since
-  // (the camera keeps closing while a glint hides the ring), the growth clamped against outliers.
-  const int ahead = missed_ + 1;
-  Ellipse p = *last_;
-  p.x += ahead * (last_->x - beforeLast_->x) / gap_;
-  p.y += ahead * (last_->y - beforeLast_->y) / gap_;
-  auto growth = [&](double now, double before) {
-    return std::pow(std::clamp(std::pow(now / before, 1.0 / gap_), 0.8, 1.25), ahead);
-  };
-  p.a *= growth(last_->a, beforeLast_->a);
-  // The axes grow apart and the ellipse turns as the ring's tilt changes (20 degrees a frame
-  // on a fast approach): without that a tilted ring's boundary leaves the normals' reach.
-  p.b *= growth(last_->b, beforeLast_->b);
-  p.angleRad += ahead * turnPerFrame(*beforeLast_, *last_, gap_);
-  return canonicalEllipse(p);
+  // Carried over the frames missed since (the camera keeps closing while a glint hides the ring).
+  return extrapolated(*beforeLast_, *last_, gap_, missed_ + 1);
+}
+
+std::optional<Ellipse> RingTracker::predictBack(cv::Size frame) const {
+  if (!beforeJump_ || missed_ != 0) return std::nullopt;
+  const TrackState& s = *beforeJump_;
+  if (!sameTrack(s.beforeLast, s.last, s.gap, frame)) return std::nullopt;
+  // Two frames on from the ring before the jump: the jumped frame is passed over.
+  return extrapolated(s.beforeLast, s.last, s.gap, 2);
 }
 
 std::optional<cv::Rect> RingTracker::predictWindow(const Ellipse& p, cv::Size frame) const {
@@ -160,11 +174,14 @@ bool RingTracker::steady() const {
          gap_ * std::log(options_.steadyScaleChange);
 }
 
-bool RingTracker::searchProfile(const cv::Mat& frame, const Ellipse& p, Detection* result) {
-  const double move = lastMove();
-  const double range = (options_.profileRangeShare * p.a + options_.minProfileRange +
-                        options_.profileMoveShare * move) *
-                       (1.0 + 0.5 * missed_);
+double RingTracker::profileRange(const Ellipse& p, double move, int missed) const {
+  return (options_.profileRangeShare * p.a + options_.minProfileRange +
+          options_.profileMoveShare * move) *
+         (1.0 + 0.5 * missed);
+}
+
+bool RingTracker::searchProfile(const cv::Mat& frame, const Ellipse& p, double range,
+                                Detection* result) {
   result->ellipses.resize(1);
   DetectedEllipse& found = result->ellipses[0];
   const DetectorOptions& d = detector_.options();
@@ -217,16 +234,28 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
   result.ellipses.clear();
   result.ms = {};
   bool found = false;
-  if (predicted && !refresh) {
+  // After a jump the view may have come back (a jolt): the old course first, along the normals.
+  // The prediction from the jump itself carries the jump on once more.
+  const std::optional<Ellipse> back = refresh ? std::nullopt : predictBack(frame.size());
+  bool cameBack = false;
+  if (back) {
     answeredBy_ = TrackSearch::Profile;
-    found = searchProfile(frame, *predicted, &result);
-    // A coasting track does not try the window: see TrackingOptions::coastFrames.
-    if (!found && missed_ == 0 &&
-        (profileScratch_.support >= options_.minWindowSupport ||
-         cheapWindow(*predicted, frame.size()))) {
-      answeredBy_ = TrackSearch::Window;
-      found = searchWindow(frame, *predicted, &result);
-    }
+    const TrackState& s = *beforeJump_;
+    const double move = std::hypot(s.last.x - s.beforeLast.x, s.last.y - s.beforeLast.y) / s.gap;
+    cameBack = found = searchProfile(frame, *back, profileRange(*back, move, 1), &result);
+  }
+  const double range = predicted ? profileRange(*predicted, lastMove(), missed_) : 0.0;
+  double normalsSupport = 0;
+  if (!found && predicted && !refresh) {
+    answeredBy_ = TrackSearch::Profile;
+    found = searchProfile(frame, *predicted, range, &result);
+    normalsSupport = profileScratch_.support;
+  }
+  // A coasting track does not try the window: see TrackingOptions::coastFrames.
+  if (!found && predicted && !refresh && missed_ == 0 &&
+      (normalsSupport >= options_.minWindowSupport || cheapWindow(*predicted, frame.size()))) {
+    answeredBy_ = TrackSearch::Window;
+    found = searchWindow(frame, *predicted, &result);
   }
   const bool waitForFull =
       predicted && !refresh && missed_ < options_.missesBeforeFullSearch && steady();
@@ -249,18 +278,28 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
     // it: the normals may still find the ring where it was predicted.
     if (result.ellipses.empty() && predicted && refresh) {
       answeredBy_ = TrackSearch::Profile;
-      searchProfile(frame, *predicted, &result);
+      searchProfile(frame, *predicted, range, &result);
     }
   }
   // The total includes the search along the normals, which no stage time counts.
   result.ms.total = std::max(
       result.ms.total,
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  const std::optional<TrackState> jump = std::move(beforeJump_);
+  beforeJump_.reset();
+  const bool onCourse = lastOnCourse_;
+  lastOnCourse_ = !result.ellipses.empty() && answeredBy_ == TrackSearch::Profile;
   if (!result.ellipses.empty() && answeredBy_ == TrackSearch::Quick) {
     // Found by the quick look, out of the prediction's reach: a jolt throws the view for a
     // frame and it comes back, so the track's motion goes on from its last ring, as over a
     // missed frame (a view that stays thrown is found by the next frame's full search).
     ++missed_;
+  } else if (!result.ellipses.empty() && cameBack) {
+    // On the course before the jump: the jumped frame was a jolt, passed over as if missed.
+    beforeLast_ = jump->last;
+    gap_ = 2;
+    last_ = result.ellipses.front().ellipse;
+    missed_ = 0;
   } else if (!result.ellipses.empty()) {
     // Found about a coasting track's prediction: the track goes on. Found by the full search
     // after misses: the same track when it lies where the track could have gone, else a new
@@ -268,6 +307,14 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
     const Ellipse& ring = result.ellipses.front().ellipse;
     const bool continues = missed_ == 0 || answeredBy_ != TrackSearch::Full ||
                            (last_ && sameTrack(*last_, ring, missed_ + 1, frame.size()));
+    // Found by the window or the full search beyond the normals' reach of a steady track's
+    // prediction: a jolt's or a real jump's; the next frame also looks along the old course.
+    // Only from a course the normals followed: a ring the last frame found by a jump of its own
+    // (a jolt after a missed frame) is no course to come back to.
+    if (options_.lookBackAfterJump && continues && predicted && missed_ == 0 && steady() &&
+        onCourse && std::hypot(ring.x - predicted->x, ring.y - predicted->y) > range) {
+      beforeJump_ = TrackState{*last_, *beforeLast_, gap_};
+    }
     beforeLast_ = continues ? last_ : std::nullopt;
     gap_ = missed_ + 1;
     last_ = ring;

@@ -88,6 +88,12 @@ struct TrackingOptions {
   // which cannot see it: docs/large-frames.md, 2026-12-24.)
   double minWindowSupport = 0.3;
   double maxCheapWindowShare = 0.05;
+  // When the window or the full search found a steady track's ring beyond the normals' reach
+  // of its prediction, the next frame also searches along the normals where the course before
+  // that jump leads, and a ring found there passes the jumped frame over: a camera jolt throws
+  // the view for one frame, and without this the track took the throw as motion and paid a
+  // window or full search or two to come back.
+  bool lookBackAfterJump = true;
 
   std::string Check() const;
 };
@@ -136,6 +142,9 @@ class RingTracker {
   // Where the next frame's ring is expected: a confirmed track's constant-velocity and
   // constant-growth step per frame, or where it was while the track coasts; none without one.
   std::optional<Ellipse> predictRing(cv::Size frame) const;
+  // Where the ring is expected if the last ring's jump beyond the prediction was a jolt
+  // (TrackingOptions::lookBackAfterJump): the course before it, two frames on; none otherwise.
+  std::optional<Ellipse> predictBack(cv::Size frame) const;
   // Whether the window about `p` is small enough to search on any miss.
   bool cheapWindow(const Ellipse& p, cv::Size frame) const;
   // Whether `next`, `frames` frames after `previous`, is the same ring.
@@ -152,7 +161,11 @@ class RingTracker {
   bool steady() const;
   // True when semi-axis `a` is within maxSizeChange of the prediction's.
   bool sizeAgrees(double a, double predictedA) const;
-  bool searchProfile(const cv::Mat& frame, const Ellipse& predicted, Detection* result);
+  // The normals' reach about `p` for a track moving `move` px a frame, `missed` frames since
+  // its last ring.
+  double profileRange(const Ellipse& p, double move, int missed) const;
+  bool searchProfile(const cv::Mat& frame, const Ellipse& predicted, double range,
+                     Detection* result);
   bool searchWindow(const cv::Mat& frame, const Ellipse& predicted, Detection* result);
 
   EllipseDetector detector_;
@@ -161,7 +174,14 @@ class RingTracker {
   // the track coasted over missed frames).
   std::optional<Ellipse> last_, beforeLast_;
   int gap_ = 1;
-  int missed_ = 0;  // frames since last_
+  // The track before a jump (predictBack), for the frame after it.
+  struct TrackState {
+    Ellipse last, beforeLast;
+    int gap;
+  };
+  std::optional<TrackState> beforeJump_;
+  bool lastOnCourse_ = false;  // the last frame's ring was found along the normals
+  int missed_ = 0;             // frames since last_
   cv::Rect window_;
   TrackSearch answeredBy_ = TrackSearch::Full;
   ProfileScratch profileScratch_;

@@ -429,3 +429,61 @@ TEST_CASE("a small ring the motion model overshoots is found in its window, not 
   REQUIRE(d.ellipses.size() == 1);
   CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.8);
 }
+
+TEST_CASE("after a jolted frame the track looks back along its old course") {
+  // A ring moving 6 px a frame; one frame the view is thrown by about its radius, beyond the
+  // normals' reach, and the window finds it there. The next frame it is back on its course.
+  auto run = [](bool lookBack, TrackSearch* afterJolt, TrackSearch* next) {
+    dockring::TrackingOptions o;
+    o.lookBackAfterJump = lookBack;
+    dockring::RingTracker tracker({}, o);
+    Ellipse ring{200, 220, 40, 32, 0.3};
+    for (int i = 0; i < 4; ++i) {
+      tracker.track(ringFrame(ring));
+      ring.x += 6;
+    }
+    REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
+    Ellipse thrown = ring;
+    thrown.x += 34;
+    thrown.y += 24;
+    const auto jolt = tracker.track(ringFrame(thrown));
+    REQUIRE(jolt.ellipses.size() == 1);
+    CHECK(tracker.answeredBy() == TrackSearch::Window);
+    ring.x += 6;
+    const auto back = tracker.track(ringFrame(ring));
+    *afterJolt = tracker.answeredBy();
+    REQUIRE(back.ellipses.size() == 1);
+    CHECK(dockring::ellipseIoU(back.ellipses[0].ellipse, ring) > 0.95);
+    ring.x += 6;
+    const auto after = tracker.track(ringFrame(ring));
+    *next = tracker.answeredBy();
+    REQUIRE(after.ellipses.size() == 1);
+    CHECK(dockring::ellipseIoU(after.ellipses[0].ellipse, ring) > 0.95);
+  };
+  TrackSearch afterJolt, next;
+  run(true, &afterJolt, &next);
+  CHECK(afterJolt == TrackSearch::Profile);  // the old course, along the normals
+  CHECK(next == TrackSearch::Profile);       // and the track's motion is the old one
+  run(false, &afterJolt, &next);
+  CHECK(afterJolt != TrackSearch::Profile);  // the throw taken as motion: a dearer search
+}
+
+TEST_CASE("a ring that really jumped is followed from where it jumped to") {
+  dockring::RingTracker tracker;
+  Ellipse ring{200, 220, 40, 32, 0.3};
+  for (int i = 0; i < 4; ++i) {
+    tracker.track(ringFrame(ring));
+    ring.x += 6;
+  }
+  // The ring jumps and goes on from there: every frame still has it, at its place.
+  ring.x += 34;
+  ring.y += 24;
+  for (int i = 0; i < 5; ++i) {
+    const auto d = tracker.track(ringFrame(ring));
+    INFO("frame " << i << " after the jump");
+    REQUIRE(d.ellipses.size() == 1);
+    CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, ring) > 0.95);
+    ring.x += 6;
+  }
+  CHECK(tracker.answeredBy() == TrackSearch::Profile);
+}
