@@ -233,17 +233,10 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
   window_ = cv::Rect();
   result.ellipses.clear();
   result.ms = {};
-  bool found = false;
   // After a jump the view may have come back (a jolt): the old course first, along the normals.
   // The prediction from the jump itself carries the jump on once more.
-  const std::optional<Ellipse> back = refresh ? std::nullopt : predictBack(frame.size());
-  bool cameBack = false;
-  if (back) {
-    answeredBy_ = TrackSearch::Profile;
-    const TrackState& s = *beforeJump_;
-    const double move = std::hypot(s.last.x - s.beforeLast.x, s.last.y - s.beforeLast.y) / s.gap;
-    cameBack = found = searchProfile(frame, *back, profileRange(*back, move, 1), &result);
-  }
+  const bool cameBack = !refresh && searchBack(frame, &result);
+  bool found = cameBack;
   const double range = predicted ? profileRange(*predicted, lastMove(), missed_) : 0.0;
   double normalsSupport = 0;
   if (!found && predicted && !refresh) {
@@ -285,6 +278,20 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
   result.ms.total = std::max(
       result.ms.total,
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  updateTrack(result, predicted, range, cameBack, frame.size());
+}
+
+bool RingTracker::searchBack(const cv::Mat& frame, Detection* result) {
+  const std::optional<Ellipse> back = predictBack(frame.size());
+  if (!back) return false;
+  answeredBy_ = TrackSearch::Profile;
+  const TrackState& s = *beforeJump_;
+  const double move = std::hypot(s.last.x - s.beforeLast.x, s.last.y - s.beforeLast.y) / s.gap;
+  return searchProfile(frame, *back, profileRange(*back, move, 1), result);
+}
+
+void RingTracker::updateTrack(const Detection& result, const std::optional<Ellipse>& predicted,
+                              double range, bool cameBack, cv::Size frame) {
   const std::optional<TrackState> jump = std::move(beforeJump_);
   beforeJump_.reset();
   const bool onCourse = lastOnCourse_;
@@ -306,7 +313,7 @@ void RingTracker::track(const cv::Mat& frame, Detection* out) {
     // one, to be confirmed by the next frame.
     const Ellipse& ring = result.ellipses.front().ellipse;
     const bool continues = missed_ == 0 || answeredBy_ != TrackSearch::Full ||
-                           (last_ && sameTrack(*last_, ring, missed_ + 1, frame.size()));
+                           (last_ && sameTrack(*last_, ring, missed_ + 1, frame));
     // Found by the window or the full search beyond the normals' reach of a steady track's
     // prediction: a jolt's or a real jump's; the next frame also looks along the old course.
     // Only from a course the normals followed: a ring the last frame found by a jump of its own

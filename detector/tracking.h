@@ -167,6 +167,13 @@ class RingTracker {
   bool searchProfile(const cv::Mat& frame, const Ellipse& predicted, double range,
                      Detection* result);
   bool searchWindow(const cv::Mat& frame, const Ellipse& predicted, Detection* result);
+  // Along the normals where the course before the last jump leads (predictBack); true when the
+  // ring is there.
+  bool searchBack(const cv::Mat& frame, Detection* result);
+  // The track after a frame's `result`: `predicted` with the normals' `range`, `cameBack` when
+  // searchBack found it.
+  void updateTrack(const Detection& result, const std::optional<Ellipse>& predicted, double range,
+                   bool cameBack, cv::Size frame);
 
   EllipseDetector detector_;
   TrackingOptions options_;
