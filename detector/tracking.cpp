@@ -19,6 +19,11 @@ double turnPerFrame(const Ellipse& before, const Ellipse& now, int gap) {
   return std::clamp(turn / gap, -0.5, 0.5);
 }
 
+// The centre's move a frame from `before` to `last`, `gap` frames apart.
+double movePerFrame(const Ellipse& before, const Ellipse& last, int gap) {
+  return std::hypot(last.x - before.x, last.y - before.y) / gap;
+}
+
 // `last`, `gap` frames after `before`, carried `ahead` frames on at constant velocity and scale
 // rate per frame, the growth clamped against outliers.
 Ellipse extrapolated(const Ellipse& before, const Ellipse& last, int gap, int ahead) {
@@ -165,7 +170,7 @@ cv::Point RingTracker::arcsOffset() const {
 
 double RingTracker::lastMove() const {
   if (!last_ || !beforeLast_) return 0.0;
-  return std::hypot(last_->x - beforeLast_->x, last_->y - beforeLast_->y) / gap_;
+  return movePerFrame(*beforeLast_, *last_, gap_);
 }
 
 bool RingTracker::steady() const {
@@ -286,7 +291,7 @@ bool RingTracker::searchBack(const cv::Mat& frame, Detection* result) {
   if (!back) return false;
   answeredBy_ = TrackSearch::Profile;
   const TrackState& s = *beforeJump_;
-  const double move = std::hypot(s.last.x - s.beforeLast.x, s.last.y - s.beforeLast.y) / s.gap;
+  const double move = movePerFrame(s.beforeLast, s.last, s.gap);
   return searchProfile(frame, *back, profileRange(*back, move, 1), result);
 }
 

@@ -14,15 +14,12 @@
 
 namespace dockring {
 
-// The tracker's wide first search along the normals takes at most this many samples.
-inline constexpr int kTrackerFirstSamples = 128;
-
 // ProfileSearchOptions with the wide first search every 6 px, at most 128 samples
 // (TrackingOptions::profile).
 inline ProfileSearchOptions sparseFirstSearch() {
   ProfileSearchOptions o;
   o.firstSampleSpacing = 6.0;
-  o.firstMaxSamples = kTrackerFirstSamples;
+  o.firstMaxSamples = 128;
   return o;
 }
 

@@ -12,6 +12,14 @@ namespace {
 cv::Mat ringFrame(const Ellipse& inner) {
   return dockring::test::ringScene({640, 480}, inner, 3, 11);
 }
+
+// Four frames of `ring` moving 6 px a frame to the right: a confirmed track, on the normals.
+void trackOnCourse(dockring::RingTracker* tracker, Ellipse* ring) {
+  for (int i = 0; i < 4; ++i) {
+    tracker->track(ringFrame(*ring));
+    ring->x += 6;
+  }
+}
 }  // namespace
 
 using dockring::TrackSearch;
@@ -69,10 +77,7 @@ TEST_CASE(
     dockring::RingTracker tracker({}, o);
     // Large enough for the quick look at half scale to take it (not a small ring in doubt).
     Ellipse ring{220, 220, 70, 56, 0.3};
-    for (int i = 0; i < 4; ++i) {
-      tracker.track(ringFrame(ring));
-      ring.x += 6;
-    }
+    trackOnCourse(&tracker, &ring);
     REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
     Ellipse thrown = ring;  // the jolt: the ring 100 px (more than its radius) off its course
     thrown.x += 90;
@@ -438,10 +443,7 @@ TEST_CASE("after a jolted frame the track looks back along its old course") {
     o.lookBackAfterJump = lookBack;
     dockring::RingTracker tracker({}, o);
     Ellipse ring{200, 220, 40, 32, 0.3};
-    for (int i = 0; i < 4; ++i) {
-      tracker.track(ringFrame(ring));
-      ring.x += 6;
-    }
+    trackOnCourse(&tracker, &ring);
     REQUIRE(tracker.answeredBy() == TrackSearch::Profile);
     Ellipse thrown = ring;
     thrown.x += 34;
@@ -471,10 +473,7 @@ TEST_CASE("after a jolted frame the track looks back along its old course") {
 TEST_CASE("a ring that really jumped is followed from where it jumped to") {
   dockring::RingTracker tracker;
   Ellipse ring{200, 220, 40, 32, 0.3};
-  for (int i = 0; i < 4; ++i) {
-    tracker.track(ringFrame(ring));
-    ring.x += 6;
-  }
+  trackOnCourse(&tracker, &ring);
   // The ring jumps and goes on from there: every frame still has it, at its place.
   ring.x += 34;
   ring.y += 24;
