@@ -64,19 +64,91 @@ struct ProfileView {
   double first;
 };
 
+// The steps' CDFs at a profile's samples, for every place a descent visits: it moves each step
+// by whole multiples of kLattice from where it started, so one table per step holds every
+// value the descent's thousands of fits look up (the same values, computed once).
+constexpr double kLattice = 0.25;
+
+class LatticeCdf {
+ public:
+  // The table of a step starting at `start`, its places start + k kLattice with |k| <= reach,
+  // in `storage`; its values are computed as the descent first needs them.
+  LatticeCdf(const ProfileView& p, double start, double sigma, int reach,
+             std::vector<double>* storage)
+      : p_(p), start_(start), inv_(1 / sigma), reach_(reach), values_(storage) {
+    static_assert(kStep == 2 * kLattice, "samples every two lattice places");
+    // Sample j of a step k places on lies at index 2 j - k + reach.
+    values_->resize(2 * (p.count - 1) + 2 * reach + 1);
+  }
+
+  // The CDFs of a step at `e` at sample j are row[2 j]; null when `e` is off the table.
+  const double* row(double e) {
+    const double k = std::round((e - start_) / kLattice);
+    if (std::abs(k) > reach_ || std::abs(e - (start_ + k * kLattice)) > 1e-9) return nullptr;
+    const int first = reach_ - static_cast<int>(k);
+    fill(first, first + 2 * (p_.count - 1) + 1);
+    return values_->data() + first;
+  }
+
+ private:
+  // Computes the values [from, to) not yet computed: the rows a descent uses overlap.
+  void fill(int from, int to) {
+    const NormalCdf& cdf = normalCdf();
+    auto compute = [&](int i) {
+      const double s = p_.first + (i - reach_) * kLattice;
+      (*values_)[i] = cdf((s - start_) * inv_);
+    };
+    if (filledFrom_ == filledTo_) filledFrom_ = filledTo_ = from;
+    while (filledFrom_ > from) compute(--filledFrom_);
+    for (; filledTo_ < to; ++filledTo_) compute(filledTo_);
+  }
+
+  const ProfileView& p_;
+  double start_, inv_;
+  int reach_;
+  std::vector<double>* values_;
+  int filledFrom_ = 0, filledTo_ = 0;  // the values computed so far
+};
+
+// The two steps' CDFs at sample j: from the tables when both steps are on them.
+struct StepCdfs {
+  const NormalCdf& cdf;
+  double lo, hi, inv, first;
+  const double *rowLo, *rowHi;
+  std::pair<double, double> at(int j) const {
+    if (rowLo) return {rowLo[2 * j], rowHi[2 * j]};
+    const double s = first + j * kStep;
+    return {cdf((s - lo) * inv), cdf((s - hi) * inv)};
+  }
+};
+
+// The tables of the steps at `e1` (on `lattices[0]`) and `e2` (on `lattices[1]`), in order
+// along the normal.
+StepCdfs stepCdfs(const ProfileView& p, double e1, double e2, double sigma, LatticeCdf* lattices) {
+  const double lo = std::min(e1, e2), hi = std::max(e1, e2);
+  StepCdfs c{normalCdf(), lo, hi, 1 / sigma, p.first, nullptr, nullptr};
+  if (lattices) {
+    const double* r1 = lattices[0].row(e1);
+    const double* r2 = lattices[1].row(e2);
+    if (r1 && r2) {
+      c.rowLo = e1 <= e2 ? r1 : r2;
+      c.rowHi = e1 <= e2 ? r2 : r1;
+    }
+  }
+  return c;
+}
+
 // The fit of the outer two levels with the middle one fixed at `middle`:
 // I - M (c1 - c2) = L0 (1 - c1) + L2 c2.
-double fixedMiddleResidual(const ProfileView& p, double lo, double hi, double sigma, int from,
-                           int to, double middle, Eigen::Vector3d* levelsOut) {
-  const NormalCdf& cdf = normalCdf();
-  const double inv = 1 / sigma;
+double fixedMiddleResidual(const ProfileView& p, const StepCdfs& cdfs, int from, int to,
+                           double middle, Eigen::Vector3d* levelsOut) {
   // Before both steps u = 1 - c1 = 1 and c2 = 0; after them u = 0 and c2 = 1.
   double suu = from, suc = 0, scc = p.count - to;
   double suI = p.sum[from], scI = p.sum[p.count] - p.sum[to];
   double sII = p.sumSq[from] + p.sumSq[p.count] - p.sumSq[to];
   for (int j = from; j < to; ++j) {
-    const double s = p.first + j * kStep;
-    const double c1 = cdf((s - lo) * inv), c2 = cdf((s - hi) * inv), u = 1 - c1;
+    const auto [c1, c2] = cdfs.at(j);
+    const double u = 1 - c1;
     const double v = p.values[j] - middle * (c1 - c2);
     suu += u * u, suc += u * c2, scc += c2 * c2;
     suI += u * v, scI += c2 * v, sII += v * v;
@@ -89,12 +161,13 @@ double fixedMiddleResidual(const ProfileView& p, double lo, double hi, double si
 }
 
 // Squared residual of the best three-level fit of two steps at s = e1 and s = e2, blur sigma;
-// `levels` gets the three levels in order along the normal.
+// `levels` gets the three levels in order along the normal. `lattices`, when given, are the
+// tables of e1's and e2's descent.
 double stepFitResidual(const ProfileView& p, double e1, double e2, double sigma,
                        std::optional<double> middle = std::nullopt,
-                       Eigen::Vector3d* levelsOut = nullptr) {
-  const NormalCdf& cdf = normalCdf();
-  const double lo = std::min(e1, e2), hi = std::max(e1, e2), inv = 1 / sigma;
+                       Eigen::Vector3d* levelsOut = nullptr, LatticeCdf* lattices = nullptr) {
+  const StepCdfs cdfs = stepCdfs(p, e1, e2, sigma, lattices);
+  const double lo = cdfs.lo, hi = cdfs.hi;
   // I = A + B c1 + C c2 with c1, c2 the two steps' CDFs: sums of the normal equations. Samples
   // over 5 sigma from both steps have c1 = c2 = 0 (before) or 1 (after).
   const int from =
@@ -102,12 +175,12 @@ double stepFitResidual(const ProfileView& p, double e1, double e2, double sigma,
   const int to =
       std::clamp(static_cast<int>((hi + 5 * sigma - p.first) / kStep) + 1, from, p.count);
   const double after = p.count - to, afterI = p.sum[p.count] - p.sum[to];
-  if (middle) return fixedMiddleResidual(p, lo, hi, sigma, from, to, *middle, levelsOut);
+  if (middle) return fixedMiddleResidual(p, cdfs, from, to, *middle, levelsOut);
   double s1 = after, s2 = after, s11 = after, s12 = after, s22 = after;
   double sI1 = afterI, sI2 = afterI;
   for (int j = from; j < to; ++j) {
-    const double s = p.first + j * kStep, v = p.values[j];
-    const double c1 = cdf((s - lo) * inv), c2 = cdf((s - hi) * inv);
+    const double v = p.values[j];
+    const auto [c1, c2] = cdfs.at(j);
     s1 += c1, s2 += c2, s11 += c1 * c1, s12 += c1 * c2, s22 += c2 * c2;
     sI1 += c1 * v, sI2 += c2 * v;
   }
@@ -125,7 +198,8 @@ struct StepFit {
 };
 
 double bestSteps(const ProfileView& profile, const Normal& nm, double sigma, double maxShift,
-                 double finest, StepFit* fit, std::optional<double> middle = std::nullopt) {
+                 double finest, BlurScratch* scratch, StepFit* fit,
+                 std::optional<double> middle = std::nullopt) {
   // A descent from `fit` (the found places, or the last sigma's answer) by steps of 1 px halved
   // down to `finest`: the residual is smooth in both places near the answer.
   auto allowed = [&](double e1, double e2) {
@@ -133,6 +207,11 @@ double bestSteps(const ProfileView& profile, const Normal& nm, double sigma, dou
     const double toward = nm.w > 0 ? e2 - nm.w : nm.w - e2;  // < 0: toward the boundary's step
     return toward <= maxShift / 2 && (e2 - e1) * nm.w > 0.5;
   };
+  // Each step within twice maxShift of its start (further only where the partner's step
+  // moves away, off the table).
+  const int reach = static_cast<int>(std::ceil(2 * maxShift / kLattice));
+  LatticeCdf lattices[2] = {{profile, fit->e1, sigma, reach, &scratch->stepCdfs[0]},
+                            {profile, fit->e2, sigma, reach, &scratch->stepCdfs[1]}};
   // The residuals this descent has computed: after a move, up to five of the eight places
   // about the new centre were about the last one, and the finer steps revisit coarser places.
   struct Seen {
@@ -144,7 +223,7 @@ double bestSteps(const ProfileView& profile, const Normal& nm, double sigma, dou
     for (int i = 0; i < seenCount; ++i) {
       if (seen[i].e1 == e1 && seen[i].e2 == e2) return seen[i].residual;
     }
-    const double r = stepFitResidual(profile, e1, e2, sigma, middle);
+    const double r = stepFitResidual(profile, e1, e2, sigma, middle, nullptr, lattices);
     seen[seenNext] = {e1, e2, r};
     seenNext = (seenNext + 1) % static_cast<int>(seen.size());
     seenCount = std::min(seenCount + 1, static_cast<int>(seen.size()));
@@ -301,7 +380,7 @@ double correctForBlur(const cv::Mat& gray, const BlurCorrectionOptions& options,
     double best = HUGE_VAL, bestSigma = 0;
     StepFit fit{0, normals[i].w};
     auto tryAt = [&](double s) {
-      const double r = bestSteps(profile, normals[i], s, options.maxShift, 0.25, &fit);
+      const double r = bestSteps(profile, normals[i], s, options.maxShift, 0.25, scratch, &fit);
       if (r < best) best = r, bestSigma = s;
     };
     for (int k = 0; k < 6; ++k) tryAt(0.8 + 0.6 * k);  // 0.8 to 3.8 px
@@ -324,7 +403,7 @@ double correctForBlur(const cv::Mat& gray, const BlurCorrectionOptions& options,
   for (size_t i = 0; i < normals.size(); i += 3) {
     StepFit fit{0, normals[i].w};
     const ProfileView profile = viewOf(*scratch, normals[i]);
-    bestSteps(profile, normals[i], sigma, options.maxShift, 0.5, &fit);
+    bestSteps(profile, normals[i], sigma, options.maxShift, 0.5, scratch, &fit);
     Eigen::Vector3d levels;
     stepFitResidual(profile, fit.e1, fit.e2, sigma, std::nullopt, &levels);
     if (std::abs(fit.e2 - fit.e1) >= 2 * sigma) middles.push_back(levels[1]);
@@ -343,7 +422,7 @@ double correctForBlur(const cv::Mat& gray, const BlurCorrectionOptions& options,
     const Normal& nm = normals[i];
     StepFit fit{0, nm.w};
     const ProfileView profile = viewOf(*scratch, nm);
-    bestSteps(profile, nm, sigma, options.maxShift, 0.25, &fit, middle);
+    bestSteps(profile, nm, sigma, options.maxShift, 0.25, scratch, &fit, middle);
     Eigen::Vector3d levels;
     stepFitResidual(profile, fit.e1, fit.e2, sigma, middle, &levels);
     // Blurred, a curved step's steepest place also moves toward its centre of curvature, by

@@ -5,6 +5,7 @@
 // blurred steps, and the ring refitted where the model says the found edge is off its step.
 #pragma once
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,7 +49,8 @@ struct BlurScratch {
   std::vector<double> sum, sumSq;  // running sums of each profile
   std::vector<Eigen::Vector2d> points, kept;
   std::vector<double> sigmas, residuals, sorted;
-  std::vector<std::pair<int, double>> biases;  // (normal, bias)
+  std::vector<std::pair<int, double>> biases;   // (normal, bias)
+  std::array<std::vector<double>, 2> stepCdfs;  // a descent's tables, one per step
 };
 
 // The blur of `ring`'s boundary in `gray` (8-bit), estimated by fitting two blurred steps (the
