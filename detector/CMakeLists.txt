@@ -8,6 +8,7 @@ add_library(dockring_detector
   detector.cpp
   edges.cpp
   ellipse_fit.cpp
+  faint_side.cpp
   ellipse_geometry.cpp
   gray_reduction.cpp
   grouping.cpp

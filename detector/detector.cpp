@@ -71,8 +71,8 @@ std::string DetectorOptions::Check() const {
   for (const std::string& problem :
        {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
         selection.Check(), refinement.Check(), refit.Check(), visible.Check(), secondLook.Check(),
-        thinBand.Check(), blurCorrection.Check(), concentric.Check(), all.Check(),
-        coarse.Check()}) {
+        thinBand.Check(), blurCorrection.Check(), concentric.Check(), all.Check(), coarse.Check(),
+        faintSide.Check()}) {
     if (!problem.empty()) return problem;
   }
   return "";
@@ -394,9 +394,18 @@ bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse
   // of a textured frame's second look lie just above minWholeSupport, and judging their gaps
   // was most of its cost). The support itself stays whole: the refit and the near-miss
   // test read it.
-  if (s.support * s.insideShare < bar * minVisible) return false;
-  // Otherwise judged on the part in view: a long gap counts against the candidate unless an
-  // occluder or the frame edge explains it (a crescent's or a partial circle's does not).
+  if (s.support * s.insideShare >= bar * minVisible &&
+      visiblePartSupported(e, bar, minVisible, c)) {
+    return true;
+  }
+  return faintSideSupported(e, s, c);
+}
+
+bool EllipseDetector::visiblePartSupported(const Ellipse& e, double bar, double minVisible,
+                                           DetectedEllipse* c) {
+  const VisibleSupportOptions& vo = options_.visible;
+  // Judged on the part in view: a long gap counts against the candidate unless an occluder or
+  // the frame edge explains it (a crescent's or a partial circle's does not).
   VisibleSupportOptions twoSided = vo;
   twoSided.oneSidedCrossing = false;
   VisibleSupport v =
@@ -422,6 +431,18 @@ bool EllipseDetector::ringSupported(const Ellipse& e, int count, DetectedEllipse
   c->support = v.support;
   c->visibleShare = v.visibleShare;
   return true;
+}
+
+bool EllipseDetector::faintSideSupported(const Ellipse& e, const PerimeterSupport& s,
+                                         DetectedEllipse* c) {
+  const FaintSideOptions& o = options_.faintSide;
+  if (!o.enabled || s.support < o.minEdgeSupport || s.insideShare < o.minInsideShare) {
+    return false;
+  }
+  if (weakestSectorStep(edges_.gray, e, c->polarity, o) < o.minStep) return false;
+  const double partner =
+      concentricPartner(edges_, e, c->polarity, validation_, options_.concentric, &partnerScratch_);
+  return partner > 0 && partner <= o.maxPartnerScale;
 }
 
 double EllipseDetector::otherPolaritySupport(const Ellipse& e, Polarity polarity) const {

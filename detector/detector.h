@@ -17,6 +17,7 @@
 #include "detector/edges.h"
 #include "detector/ellipse_fit.h"
 #include "detector/explained_selection.h"
+#include "detector/faint_side.h"
 #include "detector/grouping.h"
 #include "detector/profile_search.h"
 #include "detector/refinement.h"
@@ -167,6 +168,7 @@ struct DetectorOptions {
   ConcentricOptions concentric;
   AllModeOptions all;
   CoarseOptions coarse;
+  FaintSideOptions faintSide;
 
   // The first problem of any stage's options, or an empty string.
   std::string Check() const;
@@ -242,6 +244,12 @@ class EllipseDetector {
   double supportBar(int count) const;
   bool wholeSupported(const Ellipse& e, int count, DetectedEllipse* c);
   bool ringSupported(const Ellipse& e, int count, DetectedEllipse* c);
+  // Whether the part of `e` in view, gaps an occluder or the frame edge explains left out, is
+  // backed against `bar` (VisibleSupportOptions).
+  bool visiblePartSupported(const Ellipse& e, double bar, double minVisible, DetectedEllipse* c);
+  // Whether `e`, its edge support `s` short of the bar, is a ring with a faint side
+  // (FaintSideOptions).
+  bool faintSideSupported(const Ellipse& e, const PerimeterSupport& s, DetectedEllipse* c);
   // A candidate whose arcs gave a loose fit, refitted to the edges along its perimeter
   // (RefitOptions) and validated again.
   bool refitSupported(int count, DetectedEllipse* c);

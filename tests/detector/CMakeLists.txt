@@ -15,6 +15,7 @@ set(DETECTOR_CORE_TESTS
   refinement_test.cpp
   selection_test.cpp
   explained_selection_test.cpp
+  faint_side_test.cpp
   thin_band_test.cpp
   tracking_test.cpp
   validation_test.cpp
