@@ -97,6 +97,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"faint_side", "enabled", &o.faintSide.enabled},
       {"faint_side", "min_edge_support", &o.faintSide.minEdgeSupport},
       {"faint_side", "min_inside_share", &o.faintSide.minInsideShare},
+      {"faint_side", "min_semi_minor", &o.faintSide.minSemiMinor},
       {"faint_side", "min_step", &o.faintSide.minStep},
       {"faint_side", "sectors", &o.faintSide.sectors},
       {"faint_side", "reach", &o.faintSide.reach},

@@ -436,7 +436,8 @@ bool EllipseDetector::visiblePartSupported(const Ellipse& e, double bar, double 
 bool EllipseDetector::faintSideSupported(const Ellipse& e, const PerimeterSupport& s,
                                          DetectedEllipse* c) {
   const FaintSideOptions& o = options_.faintSide;
-  if (!o.enabled || s.support < o.minEdgeSupport || s.insideShare < o.minInsideShare) {
+  if (!o.enabled || s.support < o.minEdgeSupport || s.insideShare < o.minInsideShare ||
+      e.b < o.minSemiMinor) {
     return false;
   }
   if (weakestSectorStep(edges_.gray, e, c->polarity, o) < o.minStep) return false;

@@ -22,6 +22,7 @@ std::string FaintSideOptions::Check() const {
   if (!(minInsideShare >= 0 && minInsideShare <= 1)) {
     return "faint_side.min_inside_share must be in [0, 1]";
   }
+  if (!(minSemiMinor >= 4)) return "faint_side.min_semi_minor must be >= 4";
   if (!(minStep > 0)) return "faint_side.min_step must be > 0";
   if (sectors < 4 || sectors > kMaxSectors) return "faint_side.sectors must be in [4, 64]";
   if (!(reach >= 2 && reach <= 8)) return "faint_side.reach must be in [2, 8]";

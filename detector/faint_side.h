@@ -19,8 +19,10 @@ struct FaintSideOptions {
   // Only candidates whose edge support along the whole perimeter is at least this, below the
   // bar of a ring in full view (VisibleSupportOptions::minSupport) ...
   double minEdgeSupport = 0.6;
-  // ... that lie wholly in the frame ...
+  // ... that lie wholly in the frame, with a semi-minor axis of this many pixels or more (a
+  // smaller ellipse's few pixels either side are too easily texture) ...
   double minInsideShare = 0.99;
+  double minSemiMinor = 12.0;
   // ... and whose grey steps the polarity's way by at least this many grey levels on average
   // over every one of `sectors` equal parts of the perimeter.
   double minStep = 2.0;
