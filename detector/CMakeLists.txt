@@ -17,6 +17,7 @@ add_library(dockring_detector
   selection.cpp
   explained_selection.cpp
   thin_band.cpp
+  two_step_fit.cpp
   tracking.cpp
   validation.cpp
   visible_support.cpp
