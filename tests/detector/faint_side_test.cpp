@@ -107,3 +107,16 @@ TEST_CASE("a cut hatch as faint as the faint side is still no ring", "[faint]") 
   const cv::Mat image = shadedRing(fading, true);
   CHECK(detectWith(image, true).ellipses.empty());
 }
+
+TEST_CASE("faint-side options out of range are named", "[faint]") {
+  dockring::DetectorOptions options;
+  CHECK(options.Check().empty());
+  options.faintSide.sectors = 2;
+  CHECK(options.Check() == "faint_side.sectors must be in [4, 64]");
+  options.faintSide = {};
+  options.faintSide.reach = 12;
+  CHECK(options.Check() == "faint_side.reach must be in [2, 8]");
+  options.faintSide = {};
+  options.faintSide.minStep = 0;
+  CHECK(options.Check() == "faint_side.min_step must be > 0");
+}
