@@ -13,7 +13,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 inspect=$(env ${DOCKRING_GST_TOOL_ENV:-} gst-inspect-1.0 dockringdetect 2>&1) || fail "gst-inspect-1.0 dockringdetect: $inspect"
 for want in "Docking ring detection" "mode" "config" "track" "draw" "camera" "ring-radius" \
   "GRAY8" "I420"; do
-  echo "$inspect" | grep -q -- "$want" || fail "gst-inspect-1.0 does not mention $want"
+  grep -q -- "$want" <<<"$inspect" || fail "gst-inspect-1.0 does not mention $want"
 done
 
 env ${DOCKRING_GST_TOOL_ENV:-} gst-launch-1.0 -m filesrc location="$clip" ! qtdemux ! avdec_h264 ! videoconvert ! \
@@ -29,8 +29,8 @@ found=$(grep 'dockring, frame=' "$work/launch.log" | grep -c 'ellipses=(structur
 
 out=$(env ${DOCKRING_GST_TOOL_ENV:-} gst-launch-1.0 videotestsrc num-buffers=3 ! video/x-raw,format=RGB16 ! dockringdetect ! \
   fakesink 2>&1) && fail "RGB16 caps were accepted"
-echo "$out" | grep -qi "not-negotiated\|not negotiated\|can.t handle caps" || fail "RGB16: $out"
+grep -qi "not-negotiated\|not negotiated\|can.t handle caps" <<<"$out" || fail "RGB16: $out"
 out=$(env ${DOCKRING_GST_TOOL_ENV:-} gst-launch-1.0 videotestsrc num-buffers=3 ! dockringdetect config=/no/such.json ! \
   fakesink 2>&1) && fail "a missing config file was accepted"
-echo "$out" | grep -q "/no/such.json" || fail "the missing config's error: $out"
+grep -q "/no/such.json" <<<"$out" || fail "the missing config's error: $out"
 echo "gst-inspect explains dockringdetect; 180 frames annotated through gst-launch ($found with the ring); bad caps and config refused"

@@ -13,11 +13,11 @@ echo "$info"
 depends=$(echo "$info" | sed -n 's/^ Depends: //p')
 for lib in libopencv-core libopencv-videoio libavformat libavcodec libglfw3 libc6 libgstreamer1.0-0 \
   libgstreamer-plugins-base1.0-0; do
-  echo "$depends" | grep -q "$lib" || { echo "FAIL: Depends lacks $lib"; exit 1; }
+  grep -q "$lib" <<<"$depends" || { echo "FAIL: Depends lacks $lib"; exit 1; }
 done
 contents=$(dpkg-deb --contents "$deb")
 for f in ./usr/bin/dockring ./usr/share/dockring/approach.mp4 ./usr/share/doc/dockring/README.md \
   "./usr/lib/$(gcc -print-multiarch)/gstreamer-1.0/libgstdockring.so"; do
-  echo "$contents" | grep -q " $f\$" || { echo "FAIL: the package lacks $f"; exit 1; }
+  grep -q " $f\$" <<<"$contents" || { echo "FAIL: the package lacks $f"; exit 1; }
 done
 echo "built $(basename "$deb")"

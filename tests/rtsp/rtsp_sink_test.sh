@@ -59,10 +59,10 @@ summary_field() {  # summary_field RUN WORDS: the number before WORDS on the run
 logins_case() {  # logins_case NAME
   start_run 240 "$1"
   out=$(timeout 10 ffprobe -v error -rtsp_transport tcp "$url" 2>&1) && fail "no login was let in"
-  echo "$out" | grep -q 401 || fail "no login: $out"
+  grep -q 401 <<<"$out" || fail "no login: $out"
   out=$(timeout 10 ffprobe -v error -rtsp_transport tcp "rtsp://operator:wrong@${url#rtsp://}" 2>&1) &&
     fail "a wrong password was let in"
-  echo "$out" | grep -q 401 || fail "wrong password: $out"
+  grep -q 401 <<<"$out" || fail "wrong password: $out"
   watch "$1.a" udp
   sleep 1
   watch "$1.b" udp  # on TCP, its stall could hold up the one stream both clients share
