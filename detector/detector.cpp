@@ -90,6 +90,19 @@ std::string AllModeOptions::Check() const {
   if (!(minArcInlierShare >= 0 && minArcInlierShare <= 1)) {
     return "all.min_arc_inlier_share must be in [0, 1]";
   }
+  if (!(largeTwoArcAxis >= 0)) return "all.large_two_arc_axis must be >= 0";
+  if (!(largeTwoArcSupport >= 0 && largeTwoArcSupport <= 1)) {
+    return "all.large_two_arc_support must be in [0, 1]";
+  }
+  if (!(maxCrossedShare >= 0 && maxCrossedShare <= 1)) {
+    return "all.max_crossed_share must be in [0, 1]";
+  }
+  if (!(maxCrossedShareTwoArcs >= 0 && maxCrossedShareTwoArcs <= 1)) {
+    return "all.max_crossed_share_two_arcs must be in [0, 1]";
+  }
+  if (!(minInsideShare > 0 && minInsideShare <= 1)) {
+    return "all.min_inside_share must be in (0, 1]";
+  }
   return explained.Check();
 }
 
@@ -169,6 +182,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
     edgeOptions.cannyLow = options_.all.cannyLow;
     edgeOptions.cannyHigh = options_.all.cannyHigh;
     validation_.supportCosine = options_.all.supportCosine;
+    validation_.minInsideShare = options_.all.minInsideShare;
     grouping_.maxTriplets = options_.all.maxTriplets;
     grouping_.pairBoundPerQuarter = options_.all.pairBoundPerQuarter;
   }
@@ -369,10 +383,18 @@ double EllipseDetector::supportBar(int count) const {
 }
 
 bool EllipseDetector::wholeSupported(const Ellipse& e, int count, DetectedEllipse* c) {
-  const double minSupport = supportBar(count);
+  const AllModeOptions& all = options_.all;
+  const bool all_mode = mode_ == DetectMode::All;
+  const double minSupport = all_mode && count == 2 && e.a >= all.largeTwoArcAxis
+                                ? std::min(all.largeTwoArcSupport, supportBar(count))
+                                : supportBar(count);
   const PerimeterSupport s = perimeterSupport(edges_, e, c->polarity, validation_, minSupport);
   c->support = s.support;
   c->tightSupport = s.tightSupport;
+  if (all_mode &&
+      s.crossedShare > (count == 2 ? all.maxCrossedShareTwoArcs : all.maxCrossedShare)) {
+    return false;
+  }
   return s.insideShare >= validation_.minInsideShare && s.support >= minSupport;
 }
 

@@ -110,6 +110,22 @@ struct AllModeOptions {
   // of its polarity already taken is not validated: a copy the selection would drop (5 % of the
   // time on Prasad+, F on Prasad the same from 0 to 2, 0.002 lower at 4).
   double sameFitTolerance = 2.0;
+  // Two-arc candidates of at least this semi-major axis (pixels) need only largeTwoArcSupport,
+  // in place of validation.min_support_two_arcs: an object's rim seen in two quarters is backed
+  // along little more than half its perimeter, and the crossing test below keeps the bridges
+  // out (tuned on Prasad: F 0.5261 at 20 and 0.5, 0.5228 at 30, 0.5139 at 12 and 0.6).
+  double largeTwoArcAxis = 20.0;
+  double largeTwoArcSupport = 0.5;
+  // A candidate is rejected when more than this share of its perimeter runs through edges that
+  // do not back it (PerimeterSupport::crossedShare): a fit bridging two objects crosses their
+  // outlines and texture, an object's own rim lies on its edge or on plain ground (tuned on
+  // Prasad: right detections' median 0.05, wrong ones' 0.16). Two-arc candidates, backed along
+  // less of the perimeter, have the lower bound.
+  double maxCrossedShare = 0.35;
+  double maxCrossedShareTwoArcs = 0.2;
+  // In place of validation.min_inside_share: plates and wheels cut by the frame's edge (Prasad:
+  // F 0.5261 at 0.4, 0.5243 at 0.5, 0.5255 at 0.3).
+  double minInsideShare = 0.4;
   // Overlapping candidates told apart by the edge pixels they explain (explained_selection.h).
   ExplainedSelectionOptions explained;
 

@@ -54,7 +54,7 @@ PerimeterSupport supportAt(const EdgeMap& edges, const Ellipse& e, Polarity pola
                            std::vector<cv::Point>* backing = nullptr) {
   const int w = edges.edges.cols, h = edges.edges.rows, r = o.supportRadius;
   const double ca = std::cos(e.angleRad), sa = std::sin(e.angleRad);
-  int inside = 0, hits = 0, tightHits = 0;
+  int inside = 0, hits = 0, tightHits = 0, near = 0;
   // (cos t, sin t) advanced by a fixed rotation per sample instead of two calls each.
   const double cd = std::cos(2.0 * M_PI / samples), sd = std::sin(2.0 * M_PI / samples);
   double ct = 1.0, st = 0.0;
@@ -72,6 +72,7 @@ PerimeterSupport supportAt(const EdgeMap& edges, const Ellipse& e, Polarity pola
     if (ix < r || iy < r || ix >= w - r || iy >= h - r) continue;
     ++inside;
     if (!edgeNear(edges, ix, iy, r)) continue;
+    ++near;
     const double nu = ct / e.a, nv = st / e.b;
     const double nx = nu * ca - nv * sa, ny = nu * sa + nv * ca;
     const double nlen = std::sqrt(nx * nx + ny * ny);
@@ -97,6 +98,7 @@ PerimeterSupport supportAt(const EdgeMap& edges, const Ellipse& e, Polarity pola
   s.insideShare = double(inside) / samples;
   s.support = inside > 0 ? double(hits) / inside : 0.0;
   s.tightSupport = inside > 0 ? double(tightHits) / inside : 0.0;
+  s.crossedShare = inside > 0 ? double(near - hits) / inside : 0.0;
   return s;
 }
 

@@ -68,6 +68,7 @@ struct PerimeterSupport {
   double support = 0.0;       // share of in-image perimeter samples backed by an edge pixel
   double tightSupport = 0.0;  // the same, the backing pixel being the sample's own pixel
   double insideShare = 0.0;   // share of perimeter samples inside the image
+  double crossedShare = 0.0;  // share of in-image samples with an edge pixel near, none backing
 };
 
 // Samples the perimeter about once per pixel and looks for backing edge pixels. Stops early,

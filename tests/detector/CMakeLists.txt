@@ -2,6 +2,7 @@
 # (DOCKRING_CORE_ONLY) runs.
 set(DETECTOR_CORE_TESTS
   ../catch_main.cpp
+  all_mode_test.cpp
   arcs_test.cpp
   blur_correction_test.cpp
   coarse_search_test.cpp

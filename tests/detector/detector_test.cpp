@@ -246,14 +246,15 @@ double allModeF(dockring::DatasetKind kind, const std::string& folder) {
 
 }  // namespace
 
-// Measured here 0.506 / 0.658 / 0.593; the bars sit a little below, above AAMED's on each set
-// (0.494 / 0.611 / 0.527) and above this detector's before far overlaps faced the explained
-// pixels (0.500 / 0.649 / 0.587). Prasad is the set all mode was tuned on, the others were not.
-TEST_CASE("all mode on Prasad (IoU 0.8, one-to-one): F >= 0.50") {
-  CHECK(allModeF(dockring::DatasetKind::Prasad, "prasad") >= 0.50);
+// Measured here 0.524 / 0.661 / 0.596; the bars sit a little below, above AAMED's on each set
+// (0.494 / 0.611 / 0.527) and above this detector's before the crossing test and the large
+// two-arc bar (0.506 / 0.658 / 0.593). Prasad is the set all mode was tuned on, the others
+// were not.
+TEST_CASE("all mode on Prasad (IoU 0.8, one-to-one): F >= 0.515") {
+  CHECK(allModeF(dockring::DatasetKind::Prasad, "prasad") >= 0.515);
 }
 
-TEST_CASE("all mode on Prasad+ and Tableware, not tuned on: F >= 0.645 and >= 0.58") {
-  CHECK(allModeF(dockring::DatasetKind::PrasadPlus, "prasad_plus") >= 0.645);
-  CHECK(allModeF(dockring::DatasetKind::Tableware, "tableware") >= 0.58);
+TEST_CASE("all mode on Prasad+ and Tableware, not tuned on: F >= 0.655 and >= 0.59") {
+  CHECK(allModeF(dockring::DatasetKind::PrasadPlus, "prasad_plus") >= 0.655);
+  CHECK(allModeF(dockring::DatasetKind::Tableware, "tableware") >= 0.59);
 }
