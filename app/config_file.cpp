@@ -135,6 +135,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"all", "duplicate_iou", &o.all.explained.duplicateIoU},
       {"all", "duplicate_offset", &o.all.explained.duplicateOffset},
       {"all", "far_overlap_min_support", &o.all.explained.farOverlapMinSupport},
+      {"all", "apart_min_unexplained_share", &o.all.explained.apartMinUnexplainedShare},
       {"all", "pair_bound_per_quarter", &o.all.pairBoundPerQuarter},
       {"all", "same_fit_tolerance", &o.all.sameFitTolerance},
       {"all", "min_arc_inlier_share", &o.all.minArcInlierShare},

@@ -11,6 +11,9 @@ std::string ExplainedSelectionOptions::Check() const {
   if (!(farOverlapMinSupport >= 0 && farOverlapMinSupport <= 1)) {
     return "all.far_overlap_min_support must be in [0, 1]";
   }
+  if (!(apartMinUnexplainedShare >= 0 && apartMinUnexplainedShare <= 1)) {
+    return "all.apart_min_unexplained_share must be in [0, 1]";
+  }
   if (!(duplicateIoU >= overlapIoU && duplicateIoU <= 1)) {
     return "all.duplicate_iou must be in [all.overlap_iou, 1]";
   }
@@ -66,6 +69,12 @@ void keepExplaining(const SelectionOptions& selection, const ExplainedSelectionO
       farOverlap = !duplicate;
     }
     if (duplicate || (farOverlap && c[i].support < options.farOverlapMinSupport)) continue;
+    // Apart from every kept one, a candidate is judged against all of them, with its own bar.
+    const bool apart = overlapping.empty();
+    const double bar = apart ? options.apartMinUnexplainedShare : options.minUnexplainedShare;
+    if (apart && bar > 0) {
+      for (size_t k = 0; k < kept; ++k) overlapping.push_back(static_cast<int>(k));
+    }
     if (!overlapping.empty()) {
       for (int k : overlapping) {
         if (explainedKept[k]) continue;
@@ -74,7 +83,7 @@ void keepExplaining(const SelectionOptions& selection, const ExplainedSelectionO
         explainedKept[k] = 1;
       }
       backingPixels(edges, c[i].ellipse, c[i].polarity, validation, &scratch->backing);
-      if (unexplainedShare(explained, scratch->backing) < options.minUnexplainedShare) continue;
+      if (unexplainedShare(explained, scratch->backing) < bar) continue;
       explain(scratch->backing);
       explainedKept[kept] = 1;
     }

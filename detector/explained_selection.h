@@ -32,6 +32,11 @@ struct ExplainedSelectionOptions {
   // A candidate that overlaps a kept one by duplicateIoU from farther than duplicateOffset
   // needs at least this perimeter support as well (Prasad: 0.5070 at 0.6, 0.5064 at 0.75).
   double farOverlapMinSupport = 0.7;
+  // A candidate that overlaps no kept one is still dropped when less than this share of its
+  // backing pixels is unexplained by all the kept ones: a fit bridging several smaller
+  // outlines (a flashlight's LEDs) is backed by their pixels. 0 turns it off. (Prasad: F 0.5293
+  // from 0.45 to 0.55, 0.5290 at 0.4, 0.5288 at 0.6, 0.5261 off.)
+  double apartMinUnexplainedShare = 0.5;
 
   std::string Check() const;
 };
@@ -46,10 +51,10 @@ struct ExplainedScratch {
 };
 
 // Sorts best first and keeps, in that order, each candidate with support at least
-// selection.minSupportAll that overlaps no kept one by overlapIoU, or overlaps some (none by
-// duplicateIoU) and is backed mostly by pixels that none of those explains; at most
-// selection.maxEllipses. A kept ellipse's pixels are gathered when a later candidate first
-// overlaps it.
+// selection.minSupportAll that overlaps no kept one by overlapIoU (and is not backed mostly by
+// pixels the kept ones explain), or overlaps some (none by duplicateIoU) and is backed mostly
+// by pixels that none of those explains; at most selection.maxEllipses. A kept ellipse's
+// pixels are gathered when a later candidate first needs them.
 void keepExplaining(const SelectionOptions& selection, const ExplainedSelectionOptions& options,
                     const EdgeMap& edges, const ValidationOptions& validation,
                     std::vector<DetectedEllipse>* candidates, ExplainedScratch* scratch,

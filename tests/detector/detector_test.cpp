@@ -246,10 +246,10 @@ double allModeF(dockring::DatasetKind kind, const std::string& folder) {
 
 }  // namespace
 
-// Measured here 0.524 / 0.661 / 0.596; the bars sit a little below, above AAMED's on each set
+// Measured here 0.527 / 0.661 / 0.599; the bars sit a little below, above AAMED's on each set
 // (0.494 / 0.611 / 0.527) and above this detector's before the crossing test and the large
-// two-arc bar (0.506 / 0.658 / 0.593). Prasad is the set all mode was tuned on, the others
-// were not.
+// two-arc bar and the apart test (0.506 / 0.658 / 0.593). Prasad is the set all mode was tuned on,
+// the others were not.
 TEST_CASE("all mode on Prasad (IoU 0.8, one-to-one): F >= 0.515") {
   CHECK(allModeF(dockring::DatasetKind::Prasad, "prasad") >= 0.515);
 }

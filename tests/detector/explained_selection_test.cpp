@@ -136,3 +136,40 @@ TEST_CASE("a large plate's rims 10 px apart are two ellipses though they overlap
                    candidate({201, 180, 150, 140, 0.3}, Polarity::BrightInside, 0.85)})
             .size() == 1);
 }
+
+TEST_CASE("a bridge between two kept outlines, backed by their pixels alone, goes") {
+  // Two dark disks and an ellipse laid across both, touching each one's far side: the bridge
+  // overlaps neither by overlapIoU, and every pixel backing it backs one of the disks.
+  const Ellipse left{100, 100, 30, 30, 0}, right{245, 100, 30, 30, 0};
+  const Ellipse bridge{172.5, 100, 102.5, 26, 0}, apart{330, 60, 25, 20, 0.4};
+  REQUIRE(dockring::ellipseIoU(bridge, left) < 0.6);
+  REQUIRE(dockring::ellipseIoU(bridge, right) < 0.6);
+  cv::Mat img(200, 380, CV_8UC1, cv::Scalar(180));
+  for (const Ellipse& e : {left, right, apart}) dockring::test::fillEllipse(img, e, 40);
+  dockring::EdgeMap edges;
+  dockring::detectEdges(img, {}, &edges);
+  dockring::ValidationOptions validation;
+  validation.supportCosine = 0.99;
+  std::vector<cv::Point> backing;
+  dockring::backingPixels(edges, bridge, Polarity::DarkInside, validation, &backing);
+  REQUIRE(backing.size() >= 4);  // it is backed, only not by pixels of its own
+  const std::vector<DetectedEllipse> c = {
+      candidate(left, Polarity::DarkInside, 0.9), candidate(right, Polarity::DarkInside, 0.85),
+      candidate(bridge, Polarity::DarkInside, 0.8), candidate(apart, Polarity::DarkInside, 0.7)};
+  auto keep = [&](const dockring::ExplainedSelectionOptions& o) {
+    std::vector<DetectedEllipse> out = c;
+    dockring::ExplainedScratch scratch;
+    dockring::keepExplaining({}, o, edges, validation, &out, &scratch, nullptr);
+    return out;
+  };
+  const auto byDefault = keep({});
+  REQUIRE(byDefault.size() == 3);
+  CHECK(byDefault[2].ellipse.x == apart.x);  // the third disk, apart, with pixels of its own
+  dockring::ExplainedSelectionOptions off;
+  off.apartMinUnexplainedShare = 0;
+  const auto withoutTest = keep(off);
+  REQUIRE(withoutTest.size() == 4);
+  CHECK(withoutTest[2].ellipse.a == bridge.a);
+  off.apartMinUnexplainedShare = 1.5;
+  CHECK(off.Check() == "all.apart_min_unexplained_share must be in [0, 1]");
+}
