@@ -185,6 +185,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
     validation_.minInsideShare = options_.all.minInsideShare;
     grouping_.maxTriplets = options_.all.maxTriplets;
     grouping_.pairBoundPerQuarter = options_.all.pairBoundPerQuarter;
+    grouping_.tripletBoundPerQuarter = options_.all.tripletBoundPerQuarter;
   }
   search(image, edgeOptions, arcOptions, &result.ms, EdgePass::Detect);
   select(&result);

@@ -102,6 +102,9 @@ struct AllModeOptions {
   // In place of grouping.pair_bound_per_quarter: photos of textured scenes (Tableware) spent the
   // whole pair bound on quarter I.
   bool pairBoundPerQuarter = true;
+  // In place of grouping.triplet_bound_per_quarter, for the same photos' triplets (Prasad
+  // cannot tell: F 0.5290 on, 0.5293 off, one wrong answer more; docs/all-ellipses.md).
+  bool tripletBoundPerQuarter = true;
   // Each arc of a group needs this share of its own points within validation.inlier_distance
   // of the fit (0: off): a bridge across two objects fits the long arcs and not the short one
   // (tuned on Prasad: F 0.5017 at 0.6, 0.5014 at 0.4 to 0.55 and off, 0.5011 at 0.65).

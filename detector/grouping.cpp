@@ -241,7 +241,11 @@ void joinPairs(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch* s,
   for (int q = 0; q < 4; ++q) {
     std::vector<ArcPair>& next = s->candidates[(q + 1) % 4];
     const std::vector<int>& order = s->byFirst[(q + 1) % 4];
+    const int made = static_cast<int>(triplets->size());
+    const int bound =
+        o.tripletBoundPerQuarter ? made + (o.maxTriplets - made) / (4 - q) : o.maxTriplets;
     for (ArcPair& p1 : s->candidates[q]) {
+      if (static_cast<int>(triplets->size()) >= bound) break;
       const auto begin = std::lower_bound(order.begin(), order.end(), p1.second,
                                           [&](int k, int arc) { return next[k].first < arc; });
       const auto end = std::upper_bound(begin, order.end(), p1.second,
@@ -259,7 +263,7 @@ void joinPairs(const ArcSet& arcs, const GroupingOptions& o, GroupingScratch* s,
         if ((p1.centre - p2.centre).norm() > tol) continue;
         t.centre = 0.5 * (p1.centre + p2.centre);
         triplets->push_back(t);
-        if (static_cast<int>(triplets->size()) >= o.maxTriplets) return;
+        if (static_cast<int>(triplets->size()) >= bound) break;
       }
     }
   }

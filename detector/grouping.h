@@ -33,6 +33,10 @@ struct GroupingOptions {
   // all, and then no triplet forms (it needs pairs of two quarters).
   bool pairBoundPerQuarter = false;
   int maxTriplets = 600;
+  // Whether the triplets starting in each quarter get an equal share of maxTriplets (what one
+  // quarter leaves passes to the next). Spent in quarter order, a textured photo's triplets of
+  // quarters I-III can take it all, and a plate's rim seen in quarters IV, I, II is never tried.
+  bool tripletBoundPerQuarter = false;
   // Pairs also fitted on their own (0 turns two-arc candidates off), longest arcs first.
   int maxPairFits = 400;
 

@@ -216,3 +216,24 @@ TEST_CASE("a pair bound per quarter leaves triplets where quarter I's pairs woul
     for (int id : t.arcs) CHECK(std::abs(s.arcs.arcs[id].mid.x() - x) < 30);
   }
 }
+
+TEST_CASE("with the triplet bound per quarter, triplets start in every quarter") {
+  // Twelve disks: each makes triplets starting in all four quarters, more than the bound.
+  cv::Mat img(120, 480, CV_8UC1, cv::Scalar(180));
+  for (int i = 0; i < 12; ++i) dockring::test::fillEllipse(img, {20.0 + 38 * i, 60, 15, 15, 0}, 40);
+  const auto s = dockring::test::edgesAndArcs(img);
+  dockring::GroupingOptions o;
+  o.maxTriplets = 8;
+  auto startsPerQuarter = [&] {
+    dockring::GroupingScratch scratch;
+    const std::vector<dockring::ArcTriplet> triplets = tripletsOf(s.arcs, o, &scratch);
+    REQUIRE(triplets.size() == 8);
+    std::array<int, 4> starts = {0, 0, 0, 0};
+    for (const auto& t : triplets) ++starts[static_cast<int>(s.arcs.arcs[t.arcs[0]].quadrant)];
+    return starts;
+  };
+  // Spent in quarter order, quarter I's triplets take the whole bound.
+  CHECK(startsPerQuarter() == std::array<int, 4>{8, 0, 0, 0});
+  o.tripletBoundPerQuarter = true;
+  CHECK(startsPerQuarter() == std::array<int, 4>{2, 2, 2, 2});
+}
