@@ -104,6 +104,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"faint_side", "reach", &o.faintSide.reach},
       {"faint_side", "max_partner_scale", &o.faintSide.maxPartnerScale},
       {"faint_side", "max_rise_offset", &o.faintSide.maxRiseOffset},
+      {"faint_side", "min_near_rise_share", &o.faintSide.minNearRiseShare},
       {"second_look", "enabled", &o.secondLook.enabled},
       {"second_look", "canny_low", &o.secondLook.cannyLow},
       {"second_look", "canny_high", &o.secondLook.cannyHigh},

@@ -28,6 +28,9 @@ std::string FaintSideOptions::Check() const {
   if (!(reach >= 2 && reach <= 8)) return "faint_side.reach must be in [2, 8]";
   if (!(maxPartnerScale > 1)) return "faint_side.max_partner_scale must be > 1";
   if (!(maxRiseOffset >= 0.5)) return "faint_side.max_rise_offset must be >= 0.5";
+  if (!(minNearRiseShare >= 0 && minNearRiseShare <= 1)) {
+    return "faint_side.min_near_rise_share must be in [0, 1]";
+  }
   return "";
 }
 
@@ -76,13 +79,17 @@ double weakestSectorStep(const cv::Mat& gray, const Ellipse& e, Polarity polarit
       outside += profile[r + d];
     }
     double step = (outside - inside) / (r * samples);
-    // ... counted only where the profile rises steepest at the perimeter: an ellipse beside an
-    // outline, not on it, has its step off to one side.
-    int steepest = 0;
-    for (int d = 1; d < width - 1; ++d) {
-      if (profile[d + 1] - profile[d] > profile[steepest + 1] - profile[steepest]) steepest = d;
+    // ... counted only where the profile rises (nearly) steepest at the perimeter: an ellipse
+    // beside an outline, not on it, has its step off to one side. Motion blur makes the step a
+    // ramp many pixels wide, whose steepest pixel noise puts anywhere along it.
+    double steepest = -HUGE_VAL, steepestNear = -HUGE_VAL;
+    for (int d = 0; d < width - 1; ++d) {
+      const double rise = profile[d + 1] - profile[d];
+      steepest = std::max(steepest, rise);
+      if (std::abs(d + 0.5 - r) <= options.maxRiseOffset)
+        steepestNear = std::max(steepestNear, rise);
     }
-    if (std::abs(steepest + 0.5 - r) > options.maxRiseOffset) step = 0;
+    if (steepestNear < options.minNearRiseShare * steepest) step = 0;
     weakest = std::min(weakest, step);
   }
   return weakest;

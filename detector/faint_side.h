@@ -33,6 +33,10 @@ struct FaintSideOptions {
   // ... and the sector's mean profile must rise steepest within this many pixels of the
   // perimeter, else the sector counts as no step.
   double maxRiseOffset = 1.5;
+  // ... or rise there by at least this share of its steepest rise anywhere: a ramp of motion
+  // blur rises about as steeply all along (hard yardstick seeds 1 and 3: 290 and 287 rings at
+  // 1, 291 and 289 at 0.9, the wrong ellipses the same; 0.8 and 0.7 more wrong ones).
+  double minNearRiseShare = 0.9;
   // The ring's signature is also needed: a concentric partner (the face's outer edge) within
   // this scale.
   double maxPartnerScale = 1.5;

@@ -91,6 +91,22 @@ TEST_CASE("a cut hatch, or an ellipse beside the outline, has a sector without t
   CHECK(dockring::weakestSectorStep(whole, kHatch, Polarity::DarkInside, options) > 20);
 }
 
+TEST_CASE("a motion-blurred hatch still steps at its perimeter: a ramp rises all along",
+          "[faint]") {
+  // The ring smeared 13 px sideways (a camera jolt): across the left and right sides the step
+  // is a ramp, whose steepest pixel the noise puts anywhere along it.
+  const cv::Mat sharp = shadedRing([](int) { return 30.0; }, false);
+  cv::Mat blurred;
+  cv::blur(sharp, blurred, cv::Size(13, 1));
+  dockring::test::addNoise(blurred, 1.0, 11);
+  dockring::FaintSideOptions options;
+  CHECK(dockring::weakestSectorStep(blurred, kHatch, Polarity::DarkInside, options) >
+        options.minStep);
+  // Asking for the steepest pixel itself within max_rise_offset loses those sides.
+  options.minNearRiseShare = 1;
+  CHECK(dockring::weakestSectorStep(blurred, kHatch, Polarity::DarkInside, options) == 0);
+}
+
 TEST_CASE("a ring whose hatch fades on one side is found by its faint side", "[faint]") {
   const cv::Mat image = shadedRing(fading, false);
   const auto without = detectWith(image, false);
@@ -119,4 +135,7 @@ TEST_CASE("faint-side options out of range are named", "[faint]") {
   options.faintSide = {};
   options.faintSide.minStep = 0;
   CHECK(options.Check() == "faint_side.min_step must be > 0");
+  options = {};
+  options.faintSide.minNearRiseShare = 1.5;
+  CHECK(options.Check() == "faint_side.min_near_rise_share must be in [0, 1]");
 }
