@@ -33,6 +33,13 @@ std::vector<dockring::ArcTriplet> tripletsOf(const dockring::ArcSet& arcs,
   return triplets;
 }
 
+// Twelve dark disks in a row.
+cv::Mat twelveDisks() {
+  cv::Mat img(120, 480, CV_8UC1, cv::Scalar(180));
+  for (int i = 0; i < 12; ++i) dockring::test::fillEllipse(img, {20.0 + 38 * i, 60, 15, 15, 0}, 40);
+  return img;
+}
+
 }  // namespace
 
 TEST_CASE("eq. 4: only the next quarter is adjacent") {
@@ -192,11 +199,9 @@ TEST_CASE("pair centres found on demand: the same triplets and two-arc pairs as 
 }
 
 TEST_CASE("a pair bound per quarter leaves triplets where quarter I's pairs would take it all") {
-  // Twelve disks in a row: quarter I's arc of each disk pairs with quarter II's arcs of its
-  // own disk and of those to its left, so quarter I alone has more pairs than the bound.
-  cv::Mat img(120, 480, CV_8UC1, cv::Scalar(180));
-  for (int i = 0; i < 12; ++i) dockring::test::fillEllipse(img, {20.0 + 38 * i, 60, 15, 15, 0}, 40);
-  const auto s = dockring::test::edgesAndArcs(img);
+  // Quarter I's arc of each disk pairs with quarter II's arcs of its own disk and of those to
+  // its left, so quarter I alone has more pairs than the bound.
+  const auto s = dockring::test::edgesAndArcs(twelveDisks());
   dockring::GroupingOptions o;
   o.maxPairs = 24;
   dockring::GroupingScratch scratch;
@@ -218,10 +223,8 @@ TEST_CASE("a pair bound per quarter leaves triplets where quarter I's pairs woul
 }
 
 TEST_CASE("with the triplet bound per quarter, triplets start in every quarter") {
-  // Twelve disks: each makes triplets starting in all four quarters, more than the bound.
-  cv::Mat img(120, 480, CV_8UC1, cv::Scalar(180));
-  for (int i = 0; i < 12; ++i) dockring::test::fillEllipse(img, {20.0 + 38 * i, 60, 15, 15, 0}, 40);
-  const auto s = dockring::test::edgesAndArcs(img);
+  // Each disk makes triplets starting in all four quarters, more than the bound.
+  const auto s = dockring::test::edgesAndArcs(twelveDisks());
   dockring::GroupingOptions o;
   o.maxTriplets = 8;
   auto startsPerQuarter = [&] {
