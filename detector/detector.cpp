@@ -385,15 +385,14 @@ double EllipseDetector::supportBar(int count) const {
 
 bool EllipseDetector::wholeSupported(const Ellipse& e, int count, DetectedEllipse* c) {
   const AllModeOptions& all = options_.all;
-  const bool all_mode = mode_ == DetectMode::All;
-  const double minSupport = all_mode && count == 2 && e.a >= all.largeTwoArcAxis
+  const bool allMode = mode_ == DetectMode::All;
+  const double minSupport = allMode && count == 2 && e.a >= all.largeTwoArcAxis
                                 ? std::min(all.largeTwoArcSupport, supportBar(count))
                                 : supportBar(count);
   const PerimeterSupport s = perimeterSupport(edges_, e, c->polarity, validation_, minSupport);
   c->support = s.support;
   c->tightSupport = s.tightSupport;
-  if (all_mode &&
-      s.crossedShare > (count == 2 ? all.maxCrossedShareTwoArcs : all.maxCrossedShare)) {
+  if (allMode && s.crossedShare > (count == 2 ? all.maxCrossedShareTwoArcs : all.maxCrossedShare)) {
     return false;
   }
   return s.insideShare >= validation_.minInsideShare && s.support >= minSupport;

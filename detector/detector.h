@@ -116,7 +116,8 @@ struct AllModeOptions {
   // Two-arc candidates of at least this semi-major axis (pixels) need only largeTwoArcSupport,
   // in place of validation.min_support_two_arcs: an object's rim seen in two quarters is backed
   // along little more than half its perimeter, and the crossing test below keeps the bridges
-  // out (tuned on Prasad: F 0.5261 at 20 and 0.5, 0.5228 at 30, 0.5139 at 12 and 0.6).
+  // out (tuned on Prasad, before the apart test: F 0.5261 at 20 px and 0.5; 0.5222 / 0.5251 at
+  // 12 / 30 px; 0.5199 / 0.5206 at 0.45 / 0.55; 0.5136 without the lower bar).
   double largeTwoArcAxis = 20.0;
   double largeTwoArcSupport = 0.5;
   // A candidate is rejected when more than this share of its perimeter runs through edges that
@@ -127,7 +128,7 @@ struct AllModeOptions {
   double maxCrossedShare = 0.35;
   double maxCrossedShareTwoArcs = 0.2;
   // In place of validation.min_inside_share: plates and wheels cut by the frame's edge (Prasad:
-  // F 0.5261 at 0.4, 0.5243 at 0.5, 0.5255 at 0.3).
+  // F 0.5261 at 0.4, 0.5243 at 0.5, 0.5244 at 0.3).
   double minInsideShare = 0.4;
   // Overlapping candidates told apart by the edge pixels they explain (explained_selection.h).
   ExplainedSelectionOptions explained;

@@ -86,8 +86,9 @@ double weakestSectorStep(const cv::Mat& gray, const Ellipse& e, Polarity polarit
     for (int d = 0; d < width - 1; ++d) {
       const double rise = profile[d + 1] - profile[d];
       steepest = std::max(steepest, rise);
-      if (std::abs(d + 0.5 - r) <= options.maxRiseOffset)
+      if (std::abs(d + 0.5 - r) <= options.maxRiseOffset) {
         steepestNear = std::max(steepestNear, rise);
+      }
     }
     if (steepestNear < options.minNearRiseShare * steepest) step = 0;
     weakest = std::min(weakest, step);
