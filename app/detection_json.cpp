@@ -35,7 +35,8 @@ nlohmann::ordered_json ellipseToJson(const DetectedEllipse& d) {
       {"boundary", d.partnerScale > 1   ? "hatch_edge"
                    : d.partnerScale > 0 ? "band_outer"
                                         : "unpaired"},
-      {"second_look", d.secondLook}};
+      {"second_look", d.secondLook},
+      {"around_marker", d.aroundMarker}};
   for (const auto& field : evidence.items()) j[field.key()] = field.value();
   return j;
 }

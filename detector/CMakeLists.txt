@@ -16,6 +16,7 @@ add_library(dockring_detector
   refinement.cpp
   selection.cpp
   explained_selection.cpp
+  hatch_look.cpp
   thin_band.cpp
   two_step_fit.cpp
   tracking.cpp

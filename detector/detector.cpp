@@ -72,7 +72,7 @@ std::string DetectorOptions::Check() const {
        {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
         selection.Check(), refinement.Check(), refit.Check(), visible.Check(), secondLook.Check(),
         thinBand.Check(), blurCorrection.Check(), concentric.Check(), all.Check(), coarse.Check(),
-        faintSide.Check()}) {
+        faintSide.Check(), hatchLook.Check()}) {
     if (!problem.empty()) return problem;
   }
   return "";
@@ -231,6 +231,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
       }
     }
   }
+  if (mode == DetectMode::Ring && !result.ellipses.empty()) lookForHatch(&result);
   if (mode == DetectMode::Ring && result.ellipses.empty() && options_.thinBand.enabled) {
     findThinBandRing(image, arcOptions, &result);
   }
@@ -283,6 +284,29 @@ void EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptio
     arcs_.arcs = thinBandScratch_.outer.arcs.arcs;
     result->ellipses.push_back(band);
     break;
+  }
+  result->ms.validate += msSince(t);
+}
+
+void EllipseDetector::lookForHatch(Detection* result) {
+  const DetectedEllipse& marker = result->ellipses[0];
+  const double shortSide = std::min(edges_.gray.cols, edges_.gray.rows);
+  // The second look's own test of a small ring that may be a marker (SecondLookOptions).
+  if (!options_.hatchLook.enabled ||
+      marker.ellipse.a >= options_.secondLook.smallRingShare * shortSide ||
+      !darkAround(edges_.gray, marker.ellipse)) {
+    return;
+  }
+  const auto t = Clock::now();
+  DetectedEllipse hatch;
+  if (findHatchAround(edges_.gray, marker.ellipse, options_.hatchLook, options_.fit, validation_,
+                      &hatchProfile_, &hatch)) {
+    hatch.secondLook = marker.secondLook;
+    hatch.aroundMarker = true;
+    result->ellipses.assign(1, hatch);
+    // What is drawn: the hatch's points along the normals, as four quarter arcs.
+    arcs_.points = hatchProfile_.arcs.points;
+    arcs_.arcs = hatchProfile_.arcs.arcs;
   }
   result->ms.validate += msSince(t);
 }

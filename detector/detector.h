@@ -19,6 +19,7 @@
 #include "detector/explained_selection.h"
 #include "detector/faint_side.h"
 #include "detector/grouping.h"
+#include "detector/hatch_look.h"
 #include "detector/profile_search.h"
 #include "detector/refinement.h"
 #include "detector/selection.h"
@@ -189,6 +190,7 @@ struct DetectorOptions {
   AllModeOptions all;
   CoarseOptions coarse;
   FaintSideOptions faintSide;
+  HatchLookOptions hatchLook;
 
   // The first problem of any stage's options, or an empty string.
   std::string Check() const;
@@ -279,6 +281,9 @@ class EllipseDetector {
   // looked inside for a band too thin for the edge map (ThinBandOptions); its ring, if any,
   // into `result`.
   void findThinBandRing(const cv::Mat& image, ArcOptions arcOptions, Detection* result);
+  // Ring mode's answer, when it is a small ring with darkness around it, replaced by the hatch
+  // found around it (HatchLookOptions), if any.
+  void lookForHatch(Detection* result);
   // Ring mode at a reduced scale, refitted at full resolution (CoarseOptions); false when the
   // frame is small enough for the direct path.
   bool detectCoarse(const cv::Mat& image, Detection* out);
@@ -362,6 +367,7 @@ class EllipseDetector {
   int lastReduction_ = 1;
   bool firstLookInDoubt_ = false;
   ProfileScratch coarseProfile_;
+  ProfileScratch hatchProfile_;  // the hatch look's searches
   ThinBandScratch thinBandScratch_;
   BlurScratch blurScratch_;
 };

@@ -44,6 +44,7 @@ struct DetectedEllipse {
   double partnerScale = 0.0;  // ring mode: scale of the concentric partner (concentric.h), or 0
   double visibleShare = 1.0;  // share of the perimeter in view (below 1: partly hidden)
   bool secondLook = false;    // found by the low-contrast second look
+  bool aroundMarker = false;  // ring mode: the hatch found around a smaller ring (hatch_look.h)
   std::array<int, 4> arcs = {-1, -1, -1, -1};  // indices into the frame's ArcSet
   int arcCount = 0;
 };

@@ -17,6 +17,7 @@ set(DETECTOR_CORE_TESTS
   selection_test.cpp
   explained_selection_test.cpp
   faint_side_test.cpp
+  hatch_look_test.cpp
   thin_band_test.cpp
   tracking_test.cpp
   validation_test.cpp

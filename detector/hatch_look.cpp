@@ -1,0 +1,90 @@
+#include "detector/hatch_look.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "detector/ellipse_geometry.h"
+
+namespace dockring {
+
+ProfileSearchOptions hatchProfile() {
+  ProfileSearchOptions o;
+  o.minContrast = 4.0;
+  o.minSupport = 0.75;
+  return o;
+}
+
+std::string HatchLookOptions::Check() const {
+  if (!(minScale > 1 && maxScale >= minScale)) {
+    return "hatch_look.min_scale must be > 1 and <= hatch_look.max_scale";
+  }
+  if (!(scaleStep > 1.01 && scaleStep <= 2)) return "hatch_look.scale_step must be in (1.01, 2]";
+  if (!(reachShare > 0 && reachShare <= 0.5)) return "hatch_look.reach_share must be in (0, 0.5]";
+  if (!(maxCentreOffset >= 0)) return "hatch_look.max_centre_offset must be >= 0";
+  if (!(minStep >= 0)) return "hatch_look.min_step must be >= 0";
+  if (!(maxInsideDifference >= 0)) return "hatch_look.max_inside_difference must be >= 0";
+  return profile.Check();
+}
+
+namespace {
+
+// The median grey of 32 points around `e` scaled by `scale` (those in the image), or -1. A
+// median: labels or a glint over part of the circle leave it where the rest is.
+double medianGreyAt(const cv::Mat& gray, const Ellipse& e, double scale) {
+  Ellipse s = e;
+  s.a *= scale;
+  s.b *= scale;
+  int values[32];
+  int n = 0;
+  for (int k = 0; k < 32; ++k) {
+    const Eigen::Vector2d p = ellipsePoint(s, 2 * M_PI * k / 32);
+    const int x = static_cast<int>(std::lround(p.x())), y = static_cast<int>(std::lround(p.y()));
+    if (x < 0 || y < 0 || x >= gray.cols || y >= gray.rows) continue;
+    values[n++] = gray.ptr<uchar>(y)[x];
+  }
+  if (n == 0) return -1.0;
+  std::nth_element(values, values + n / 2, values + n);
+  return values[n / 2];
+}
+
+}  // namespace
+
+bool findHatchAround(const cv::Mat& gray, const Ellipse& marker, const HatchLookOptions& options,
+                     const FitOptions& fit, const ValidationOptions& validation,
+                     ProfileScratch* scratch, DetectedEllipse* out) {
+  if (gray.type() != CV_8UC1) return false;
+  const double around = medianGreyAt(gray, marker, 2.5);
+  if (around < 0) return false;
+  auto searchAt = [&](double scale, DetectedEllipse* hatch) {
+    Ellipse predicted = marker;
+    predicted.a *= scale;
+    predicted.b *= scale;
+    const double reach = std::min(64.0, options.reachShare * predicted.a + 2);
+    return searchAlongNormals(gray, predicted, Polarity::DarkInside, reach, options.profile, fit,
+                              validation, scratch, hatch);
+  };
+  double bestScale = 0;
+  for (double scale = options.minScale; scale <= options.maxScale; scale *= options.scaleStep) {
+    DetectedEllipse hatch;
+    if (!searchAt(scale, &hatch)) continue;
+    const Ellipse& h = hatch.ellipse;
+    if (std::hypot(h.x - marker.x, h.y - marker.y) > options.maxCentreOffset * marker.a) continue;
+    // The search may come back to the marker's own face from the smallest scales.
+    if (h.a < 0.75 * options.minScale * marker.a) continue;
+    const double inside = medianGreyAt(gray, h, 0.8), outside = medianGreyAt(gray, h, 1.15);
+    if (outside < 0 || outside - inside < options.minStep) continue;
+    if (std::abs(inside - around) > options.maxInsideDifference) continue;
+    if (bestScale == 0 || hatch.support > out->support) {
+      *out = hatch;
+      bestScale = scale;
+    }
+  }
+  if (bestScale == 0) return false;
+  // Again at the best scale, so that scratch->arcs are the answer's points (the same search).
+  DetectedEllipse again;
+  searchAt(bestScale, &again);
+  return true;
+}
+
+}  // namespace dockring

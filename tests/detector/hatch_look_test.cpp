@@ -1,0 +1,107 @@
+// The hatch around a marker: a small bright-rimmed ring inside a hatch whose own edge is too
+// blurred for either edge-map look is answered as the hatch, found along the marker's scaled
+// normals; a small ring on dark ground, with no hatch around it, keeps its answer.
+#include <catch2/catch.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+#include "detector/detector.h"
+#include "tests/test_scenes.h"
+
+namespace {
+
+using dockring::DetectMode;
+using dockring::Ellipse;
+using dockring::test::addNoise;
+using dockring::test::fillEllipse;
+
+// The hatch's edge (the ring's inner boundary) and the marker's bright rim, 0.16 to 0.21 of it.
+const Ellipse kHatch{250.3, 180.6, 70.0, 48.0, 0.4};
+
+Ellipse scaled(const Ellipse& e, double s) {
+  return {e.x, e.y, e.a * s, e.b * s, e.angleRad};
+}
+
+// A face of grey 200 (1.3 of the hatch) on a body of 120, the hatch 20 grey levels darker than
+// the face and its edge blurred by a Gaussian of 2.5 px, then the marker drawn sharp over it.
+cv::Mat markerInHatch() {
+  cv::Mat image(360, 480, CV_8UC1, cv::Scalar(120));
+  fillEllipse(image, scaled(kHatch, 1.3), 200);
+  fillEllipse(image, kHatch, 180);
+  cv::GaussianBlur(image, image, cv::Size(), 2.5);
+  fillEllipse(image, scaled(kHatch, 0.21), 255);
+  fillEllipse(image, scaled(kHatch, 0.16), 180);
+  addNoise(image, 1.5, 11);
+  return image;
+}
+
+}  // namespace
+
+TEST_CASE("a marker inside a blurred hatch: the hatch is answered", "[hatch]") {
+  const cv::Mat image = markerInHatch();
+  dockring::EllipseDetector detector;
+  const auto d = detector.detect(image, DetectMode::Ring);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(d.ellipses[0].aroundMarker);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, kHatch) >= 0.9);
+
+  // Without the look, the marker's own dark disk is the answer.
+  dockring::DetectorOptions off;
+  off.hatchLook.enabled = false;
+  dockring::EllipseDetector without(off);
+  const auto m = without.detect(image, DetectMode::Ring);
+  REQUIRE(m.ellipses.size() == 1);
+  CHECK_FALSE(m.ellipses[0].aroundMarker);
+  CHECK(m.ellipses[0].ellipse.a < 0.25 * kHatch.a);
+}
+
+TEST_CASE("a small ring on dark ground keeps its answer", "[hatch]") {
+  // The same marker alone: dark around it, but no hatch edge to find.
+  cv::Mat image(360, 480, CV_8UC1, cv::Scalar(180));
+  fillEllipse(image, scaled(kHatch, 0.21), 255);
+  fillEllipse(image, scaled(kHatch, 0.16), 180);
+  addNoise(image, 1.5, 11);
+  dockring::EllipseDetector detector;
+  const auto d = detector.detect(image, DetectMode::Ring);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK_FALSE(d.ellipses[0].aroundMarker);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, scaled(kHatch, 0.16)) >= 0.8);
+}
+
+TEST_CASE("a step around the marker is not its hatch unless the hatch is as grey as around it",
+          "[hatch]") {
+  // A sharp dark-inside edge at the hatch's place, but the inside between it and the marker a
+  // band of another grey (140 against the marker's surroundings of 180): no one hatch.
+  cv::Mat image(360, 480, CV_8UC1, cv::Scalar(120));
+  fillEllipse(image, scaled(kHatch, 1.3), 200);
+  fillEllipse(image, kHatch, 180);
+  cv::GaussianBlur(image, image, cv::Size(), 2.5);
+  fillEllipse(image, scaled(kHatch, 0.85), 140);
+  fillEllipse(image, scaled(kHatch, 0.5), 180);
+  fillEllipse(image, scaled(kHatch, 0.21), 255);
+  fillEllipse(image, scaled(kHatch, 0.16), 180);
+  addNoise(image, 1.5, 11);
+  dockring::DetectorOptions o;
+  o.secondLook.enabled = false;  // the band's sharp edges would be a ring of their own there
+  dockring::EllipseDetector detector(o);
+  const auto d = detector.detect(image, DetectMode::Ring);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK_FALSE(d.ellipses[0].aroundMarker);
+  CHECK(d.ellipses[0].ellipse.a < 0.25 * kHatch.a);
+}
+
+TEST_CASE("hatch look options are checked", "[hatch]") {
+  dockring::HatchLookOptions o;
+  CHECK(o.Check().empty());
+  o.minScale = 1.0;
+  CHECK_FALSE(o.Check().empty());
+  o = {};
+  o.maxScale = 1.5;
+  CHECK_FALSE(o.Check().empty());
+  o = {};
+  o.scaleStep = 1.0;
+  CHECK_FALSE(o.Check().empty());
+  o = {};
+  o.profile.minSupport = 2;
+  CHECK_FALSE(o.Check().empty());
+}
