@@ -105,6 +105,8 @@ bool EllipseDetector::quickLookAt(const cv::Mat& image, const cv::Mat& reduced, 
     quick.coarse.enabled = false;
     quick.secondLook.enabled = false;
     quick.thinBand.enabled = false;
+    // Its answer stands only out of doubt, and the hatch look runs only on one in doubt.
+    quick.hatchLook.enabled = false;
     // Its ring is refitted at full resolution if it stands: a refinement and blur correction
     // at the reduced scale would be replaced (the same answers on the hard yardstick's seeds).
     quick.refinement.enabled = false;
