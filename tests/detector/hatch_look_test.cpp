@@ -23,15 +23,32 @@ Ellipse scaled(const Ellipse& e, double s) {
 }
 
 // A face of grey 200 (1.3 of the hatch) on a body of 120, the hatch 20 grey levels darker than
-// the face and its edge blurred by a Gaussian of 2.5 px, then the marker drawn sharp over it.
-cv::Mat markerInHatch() {
+// the face and its edge blurred by a Gaussian of 2.5 px.
+cv::Mat blurredHatch() {
   cv::Mat image(360, 480, CV_8UC1, cv::Scalar(120));
   fillEllipse(image, scaled(kHatch, 1.3), 200);
   fillEllipse(image, kHatch, 180);
   cv::GaussianBlur(image, image, cv::Size(), 2.5);
+  return image;
+}
+
+// The marker drawn sharp over `image` (its inside the hatch's grey), then the sensor's noise.
+void addMarker(cv::Mat& image) {
   fillEllipse(image, scaled(kHatch, 0.21), 255);
   fillEllipse(image, scaled(kHatch, 0.16), 180);
   addNoise(image, 1.5, 11);
+}
+
+// The answer is the marker's own dark disk, not a hatch around it.
+void requireMarkerAnswer(const dockring::Detection& d) {
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK_FALSE(d.ellipses[0].aroundMarker);
+  CHECK(d.ellipses[0].ellipse.a < 0.25 * kHatch.a);
+}
+
+cv::Mat markerInHatch() {
+  cv::Mat image = blurredHatch();
+  addMarker(image);
   return image;
 }
 
@@ -49,18 +66,13 @@ TEST_CASE("a marker inside a blurred hatch: the hatch is answered", "[hatch]") {
   dockring::DetectorOptions off;
   off.hatchLook.enabled = false;
   dockring::EllipseDetector without(off);
-  const auto m = without.detect(image, DetectMode::Ring);
-  REQUIRE(m.ellipses.size() == 1);
-  CHECK_FALSE(m.ellipses[0].aroundMarker);
-  CHECK(m.ellipses[0].ellipse.a < 0.25 * kHatch.a);
+  requireMarkerAnswer(without.detect(image, DetectMode::Ring));
 }
 
 TEST_CASE("a small ring on dark ground keeps its answer", "[hatch]") {
   // The same marker alone: dark around it, but no hatch edge to find.
   cv::Mat image(360, 480, CV_8UC1, cv::Scalar(180));
-  fillEllipse(image, scaled(kHatch, 0.21), 255);
-  fillEllipse(image, scaled(kHatch, 0.16), 180);
-  addNoise(image, 1.5, 11);
+  addMarker(image);
   dockring::EllipseDetector detector;
   const auto d = detector.detect(image, DetectMode::Ring);
   REQUIRE(d.ellipses.size() == 1);
@@ -72,22 +84,14 @@ TEST_CASE("a step around the marker is not its hatch unless the hatch is as grey
           "[hatch]") {
   // A sharp dark-inside edge at the hatch's place, but the inside between it and the marker a
   // band of another grey (140 against the marker's surroundings of 180): no one hatch.
-  cv::Mat image(360, 480, CV_8UC1, cv::Scalar(120));
-  fillEllipse(image, scaled(kHatch, 1.3), 200);
-  fillEllipse(image, kHatch, 180);
-  cv::GaussianBlur(image, image, cv::Size(), 2.5);
+  cv::Mat image = blurredHatch();
   fillEllipse(image, scaled(kHatch, 0.85), 140);
   fillEllipse(image, scaled(kHatch, 0.5), 180);
-  fillEllipse(image, scaled(kHatch, 0.21), 255);
-  fillEllipse(image, scaled(kHatch, 0.16), 180);
-  addNoise(image, 1.5, 11);
+  addMarker(image);
   dockring::DetectorOptions o;
   o.secondLook.enabled = false;  // the band's sharp edges would be a ring of their own there
   dockring::EllipseDetector detector(o);
-  const auto d = detector.detect(image, DetectMode::Ring);
-  REQUIRE(d.ellipses.size() == 1);
-  CHECK_FALSE(d.ellipses[0].aroundMarker);
-  CHECK(d.ellipses[0].ellipse.a < 0.25 * kHatch.a);
+  requireMarkerAnswer(detector.detect(image, DetectMode::Ring));
 }
 
 TEST_CASE("hatch look options are checked", "[hatch]") {
