@@ -11,12 +11,14 @@ add_library(dockring_detector
   faint_side.cpp
   ellipse_geometry.cpp
   gray_reduction.cpp
+  grey_samples.cpp
   grouping.cpp
   profile_search.cpp
   refinement.cpp
   selection.cpp
   explained_selection.cpp
   hatch_look.cpp
+  lone_disk.cpp
   thin_band.cpp
   two_step_fit.cpp
   tracking.cpp

@@ -6,6 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "detector/grey_samples.h"
+
 namespace dockring {
 
 namespace {
@@ -13,24 +15,6 @@ using Clock = std::chrono::steady_clock;
 
 // Ring candidates backed along this share of the perimeter in the frame have no gap to explain.
 constexpr double kNothingToExplain = 0.95;
-
-// Mean grey of `gray` over 32 points of the ellipse scaled by `scale` about its centre (points
-// off the frame skipped; -1 when none is on it).
-double meanGreyAt(const cv::Mat& gray, const Ellipse& e, double scale) {
-  double sum = 0;
-  int count = 0;
-  for (int k = 0; k < 32; ++k) {
-    Ellipse s = e;
-    s.a *= scale;
-    s.b *= scale;
-    const Eigen::Vector2d p = ellipsePoint(s, 2 * M_PI * k / 32);
-    const int x = cvRound(p.x()), y = cvRound(p.y());
-    if (x < 0 || y < 0 || x >= gray.cols || y >= gray.rows) continue;
-    sum += gray.ptr<uchar>(y)[x];
-    ++count;
-  }
-  return count ? sum / count : -1.0;
-}
 
 // True when the ring's surroundings, 2.5 radii out, are darker than midway between its inside
 // and its face: a small bright-rimmed ellipse inside a hatch (a marker) rather than the ring.
@@ -72,7 +56,7 @@ std::string DetectorOptions::Check() const {
        {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
         selection.Check(), refinement.Check(), refit.Check(), visible.Check(), secondLook.Check(),
         thinBand.Check(), blurCorrection.Check(), concentric.Check(), all.Check(), coarse.Check(),
-        faintSide.Check(), hatchLook.Check()}) {
+        faintSide.Check(), hatchLook.Check(), loneDisk.Check()}) {
     if (!problem.empty()) return problem;
   }
   return "";
@@ -382,7 +366,11 @@ void EllipseDetector::select(Detection* result) {
                                            options_.concentric, &partnerScratch_);
       }
     }
-    const int ring = chooseRing(candidates_, options_.selection);
+    int ring = chooseRing(candidates_, options_.selection);
+    while (ring >= 0 && isLoneDisk(edges_.gray, candidates_[ring], options_.loneDisk)) {
+      candidates_[ring].passedOver = true;
+      ring = chooseRing(candidates_, options_.selection);
+    }
     if (ring >= 0) result->ellipses.push_back(candidates_[ring]);
   } else {
     for (const auto& c : candidates_) {

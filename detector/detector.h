@@ -20,6 +20,7 @@
 #include "detector/faint_side.h"
 #include "detector/grouping.h"
 #include "detector/hatch_look.h"
+#include "detector/lone_disk.h"
 #include "detector/profile_search.h"
 #include "detector/refinement.h"
 #include "detector/selection.h"
@@ -191,6 +192,7 @@ struct DetectorOptions {
   CoarseOptions coarse;
   FaintSideOptions faintSide;
   HatchLookOptions hatchLook;
+  LoneDiskOptions loneDisk;
 
   // The first problem of any stage's options, or an empty string.
   std::string Check() const;

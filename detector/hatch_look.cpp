@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "detector/ellipse_geometry.h"
+#include "detector/grey_samples.h"
 
 namespace dockring {
 
@@ -25,29 +26,6 @@ std::string HatchLookOptions::Check() const {
   if (!(maxInsideDifference >= 0)) return "hatch_look.max_inside_difference must be >= 0";
   return profile.Check();
 }
-
-namespace {
-
-// The median grey of 32 points around `e` scaled by `scale` (those in the image), or -1. A
-// median: labels or a glint over part of the circle leave it where the rest is.
-double medianGreyAt(const cv::Mat& gray, const Ellipse& e, double scale) {
-  Ellipse s = e;
-  s.a *= scale;
-  s.b *= scale;
-  int values[32];
-  int n = 0;
-  for (int k = 0; k < 32; ++k) {
-    const Eigen::Vector2d p = ellipsePoint(s, 2 * M_PI * k / 32);
-    const int x = static_cast<int>(std::lround(p.x())), y = static_cast<int>(std::lround(p.y()));
-    if (x < 0 || y < 0 || x >= gray.cols || y >= gray.rows) continue;
-    values[n++] = gray.ptr<uchar>(y)[x];
-  }
-  if (n == 0) return -1.0;
-  std::nth_element(values, values + n / 2, values + n);
-  return values[n / 2];
-}
-
-}  // namespace
 
 bool findHatchAround(const cv::Mat& gray, const Ellipse& marker, const HatchLookOptions& options,
                      const FitOptions& fit, const ValidationOptions& validation,

@@ -75,7 +75,7 @@ void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>*
 
 bool ringEligible(const DetectedEllipse& c, const SelectionOptions& options) {
   return c.polarity == Polarity::DarkInside && c.support >= options.minSupportRing &&
-         c.ellipse.a >= options.minRingSemiAxis;
+         c.ellipse.a >= options.minRingSemiAxis && !c.passedOver;
 }
 
 int chooseRing(const std::vector<DetectedEllipse>& candidates, const SelectionOptions& options) {

@@ -45,6 +45,7 @@ struct DetectedEllipse {
   double visibleShare = 1.0;  // share of the perimeter in view (below 1: partly hidden)
   bool secondLook = false;    // found by the low-contrast second look
   bool aroundMarker = false;  // ring mode: the hatch found around a smaller ring (hatch_look.h)
+  bool passedOver = false;    // ring mode: a lone disk over the ring, never chosen (lone_disk.h)
   std::array<int, 4> arcs = {-1, -1, -1, -1};  // indices into the frame's ArcSet
   int arcCount = 0;
 };
@@ -67,7 +68,7 @@ void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>*
                   PolygonScratch* scratch = nullptr);
 
 // True when `c` may be the docking ring: dark inside, support at least minSupportRing, not
-// smaller than minRingSemiAxis.
+// smaller than minRingSemiAxis, and not passed over as a lone disk.
 bool ringEligible(const DetectedEllipse& c, const SelectionOptions& options);
 
 // Index of the docking ring among distinct candidates, or -1: of the eligible ones within
