@@ -127,7 +127,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"hatch_look", "min_support", &o.hatchLook.profile.minSupport},
       {"lone_disk", "enabled", &o.loneDisk.enabled},
       {"lone_disk", "scale", &o.loneDisk.scale},
-      {"lone_disk", "max_grey_range", &o.loneDisk.maxGreyRange},
+      {"lone_disk", "max_unevenness", &o.loneDisk.maxUnevenness},
       {"lone_disk", "min_visible_share", &o.loneDisk.minVisibleShare},
       {"thin_band", "enabled", &o.thinBand.enabled},
       {"thin_band", "max_rims", &o.thinBand.maxRims},

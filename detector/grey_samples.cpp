@@ -48,20 +48,17 @@ double medianGreyAt(const cv::Mat& gray, const Ellipse& e, double scale) {
   return n == 0 ? -1.0 : median(values, n);
 }
 
-double sectorGreyRange(const cv::Mat& gray, const Ellipse& e, double scale) {
-  constexpr int kSectors = 16, kPerSector = 8;
-  int lo = 256, hi = -1, sectors = 0;
-  for (int sector = 0; sector < kSectors; ++sector) {
+std::array<double, kGreySectors> sectorMedianGreys(const cv::Mat& gray, const Ellipse& e,
+                                                   double scale) {
+  constexpr int kPerSector = 8;
+  std::array<double, kGreySectors> medians;
+  for (int sector = 0; sector < kGreySectors; ++sector) {
     int values[kPerSector];
-    const int n =
-        greysAround(gray, e, scale, kSectors * kPerSector, sector * kPerSector, kPerSector, values);
-    if (n == 0) continue;
-    const int m = median(values, n);
-    lo = std::min(lo, m);
-    hi = std::max(hi, m);
-    ++sectors;
+    const int n = greysAround(gray, e, scale, kGreySectors * kPerSector, sector * kPerSector,
+                              kPerSector, values);
+    medians[sector] = n == 0 ? -1.0 : median(values, n);
   }
-  return sectors >= kSectors / 2 ? hi - lo : 0.0;
+  return medians;
 }
 
 }  // namespace dockring

@@ -2,6 +2,8 @@
 // around it (a marker's surroundings, a hatch's inside, a lone disk's neighbourhood).
 #pragma once
 
+#include <array>
+
 #include <opencv2/core.hpp>
 
 #include "detector/ellipse_geometry.h"
@@ -16,8 +18,11 @@ double meanGreyAt(const cv::Mat& gray, const Ellipse& e, double scale);
 // it where the rest is.
 double medianGreyAt(const cv::Mat& gray, const Ellipse& e, double scale);
 
-// How far apart (max - min) the median greys of 16 equal sectors of `e` scaled by `scale` lie,
-// 8 points a sector (off the frame skipped); 0 when fewer than 8 sectors have a point on it.
-double sectorGreyRange(const cv::Mat& gray, const Ellipse& e, double scale);
+// The median grey of each of kGreySectors equal sectors of `e` scaled by `scale` (sector k from
+// parameter 2 pi k / kGreySectors to the next sector's start, 8 points each, off the frame
+// skipped); -1 for a sector with no point on the frame.
+constexpr int kGreySectors = 16;
+std::array<double, kGreySectors> sectorMedianGreys(const cv::Mat& gray, const Ellipse& e,
+                                                   double scale);
 
 }  // namespace dockring

@@ -10,6 +10,7 @@ set(DETECTOR_CORE_TESTS
   ellipse_fit_test.cpp
   ellipse_geometry_test.cpp
   gray_reduction_test.cpp
+  grey_samples_test.cpp
   grouping_test.cpp
   hostile_input_test.cpp
   profile_search_test.cpp
@@ -18,6 +19,7 @@ set(DETECTOR_CORE_TESTS
   explained_selection_test.cpp
   faint_side_test.cpp
   hatch_look_test.cpp
+  lone_disk_test.cpp
   thin_band_test.cpp
   tracking_test.cpp
   validation_test.cpp

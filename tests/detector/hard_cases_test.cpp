@@ -153,6 +153,56 @@ TEST_CASE("a blob over 40 % of the ring: found", "[hard]") {
   CHECK(ringIoU(s) >= 0.8);
 }
 
+// A dark disk larger than the ring over its lower edge, as the yardstick's blob (seed 3, still
+// 134): whole and well supported, it outranked the partly hidden ring.
+HardSceneSpec diskOverRingSpec() {
+  HardSceneSpec s = ringSpec(HardCondition::Blob);
+  s.size = {480, 360};
+  s.ring = {214, 180, 135, 92, 0.63};
+  s.face = 157;
+  s.hatch = 142;
+  s.body = 108;
+  s.degradation.noiseSigma = 1.4;
+  HardOccluder disk;
+  disk.shape = HardOccluder::Shape::Disk;
+  disk.centre = {273, 274};
+  disk.radius = 62;
+  disk.grey = 36;
+  s.occluders.push_back(disk);
+  return s;
+}
+
+TEST_CASE("a dark disk over the ring's edge is passed over for the ring", "[hard]") {
+  const HardSceneSpec s = diskOverRingSpec();
+  CHECK(ringIoU(s) >= 0.8);
+  dockring::DetectorOptions off;
+  off.loneDisk.enabled = false;
+  CHECK(ringIoU(s, nullptr, off) < 0.5);
+}
+
+TEST_CASE("a dark disk hiding most of the ring is not answered as the ring", "[hard]") {
+  HardSceneSpec s = ringSpec(HardCondition::Blob);
+  s.ring.b = 50;
+  const Eigen::Vector2d on = dockring::ellipsePoint(s.ring, 0.5);
+  HardOccluder disk;
+  disk.shape = HardOccluder::Shape::Disk;
+  disk.centre = {on.x(), on.y()};
+  disk.radius = 110;
+  disk.grey = 30;
+  s.occluders.push_back(disk);
+  const dockring::Ellipse diskEllipse{on.x(), on.y(), 110, 110, 0};
+  const auto answer = [&](const dockring::DetectorOptions& options) {
+    dockring::EllipseDetector detector(options);
+    return detector.detect(dockring::renderHardScene(s).image, dockring::DetectMode::Ring);
+  };
+  CHECK(answer({}).ellipses.empty());
+  dockring::DetectorOptions off;
+  off.loneDisk.enabled = false;
+  const auto d = answer(off);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, diskEllipse) >= 0.8);
+}
+
 TEST_CASE("a face and hatch 12 grey levels apart: found", "[hard]") {
   HardSceneSpec s = ringSpec(HardCondition::LowContrast);
   s.face = 140;
