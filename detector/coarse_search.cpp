@@ -76,6 +76,48 @@ bool EllipseDetector::quickRingStands(const Detection& quick, cv::Size size, int
   return trackedA && a >= trackedA->first && a <= trackedA->second;
 }
 
+void EllipseDetector::findBlurredRing(const cv::Mat& image, Detection* result) {
+  const BlurredLookOptions& o = options_.blurredLook;
+  if (std::min(image.cols, image.rows) < o.minShortSide) return;
+  if (!blurredDetector_) {
+    DetectorOptions half = options_;
+    half.coarse.enabled = false;  // the halved frame is looked at whole, as a small frame is
+    half.blurredLook.enabled = false;
+    // A band too thin for the edge map is no blurred ring: its look is the full frame's.
+    half.thinBand.enabled = false;
+    blurredDetector_ = std::make_unique<EllipseDetector>(half);
+  }
+  const auto t = Clock::now();
+  reduceToGray(image, 2, &blurredReduced_);
+  const double resizeMs = msSince(t);
+  Detection& half = blurredResult_;  // kept: its list's capacity is reused
+  blurredDetector_->detect(blurredReduced_, DetectMode::Ring, &half);
+  half.ms.edges += resizeMs;
+  half.ms.total = 0;  // the caller's total counts it
+  addStageTimes(half.ms, &result->ms);
+  if (half.ellipses.empty()) return;
+  DetectedEllipse ring = half.ellipses[0];
+  ring.ellipse = scaledUp(ring.ellipse, 2);
+  const bool partnered = ring.partnerScale > 0 || !faceInFrame(ring.ellipse, image.size());
+  if (ring.visibleShare < 0.99 || !partnered || ring.ellipse.a < o.minSemiAxis) return;
+  // An ellipse the full-resolution edges back was seen there and turned down (a blob's outline
+  // joined to a partly hidden ring's): the halved frame is for what they cannot see.
+  if (perimeterSupport(edges_, ring.ellipse, ring.polarity, validation_).support >=
+      options_.selection.minSupportRing) {
+    return;
+  }
+  result->ellipses.push_back(ring);
+  // What is drawn: the arcs the halved frame's ring was found from, at full resolution.
+  scaleArcs(blurredDetector_->arcs(), 2, &arcs_);
+  lastReduction_ = 2;
+}
+
+std::string BlurredLookOptions::Check() const {
+  if (!(minSemiAxis >= 0)) return "blurred_look.min_semi_axis must be >= 0";
+  if (minShortSide < 16) return "blurred_look.min_short_side must be >= 16";
+  return "";
+}
+
 std::string CoarseOptions::Check() const {
   if (maxPixels < 64 * 64) return "coarse.max_pixels must be >= 4096";
   if (quickLookPixels < 0) return "coarse.quick_look_pixels must be >= 0";
@@ -105,6 +147,7 @@ bool EllipseDetector::quickLookAt(const cv::Mat& image, const cv::Mat& reduced, 
     quick.coarse.enabled = false;
     quick.secondLook.enabled = false;
     quick.thinBand.enabled = false;
+    quick.blurredLook.enabled = false;
     // Its answer stands only out of doubt, and the hatch look runs only on one in doubt.
     quick.hatchLook.enabled = false;
     // Its ring is refitted at full resolution if it stands: a refinement and blur correction

@@ -56,7 +56,7 @@ std::string DetectorOptions::Check() const {
        {edges.Check(), arcs.Check(), grouping.Check(), fit.Check(), validation.Check(),
         selection.Check(), refinement.Check(), refit.Check(), visible.Check(), secondLook.Check(),
         thinBand.Check(), blurCorrection.Check(), concentric.Check(), all.Check(), coarse.Check(),
-        faintSide.Check(), hatchLook.Check(), loneDisk.Check()}) {
+        faintSide.Check(), hatchLook.Check(), loneDisk.Check(), blurredLook.Check()}) {
     if (!problem.empty()) return problem;
   }
   return "";
@@ -229,6 +229,9 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
     correctForBlur(edges_.gray, options_.blurCorrection, &blurScratch_, &result.ellipses[0]);
   }
   result.ms.refine = msSince(t);
+  if (mode == DetectMode::Ring && result.ellipses.empty() && options_.blurredLook.enabled) {
+    findBlurredRing(image, &result);
+  }
   result.ms.total = msSince(start);
 }
 

@@ -174,6 +174,27 @@ struct CoarseOptions {
   std::string Check() const;
 };
 
+// Ring mode's last look at a frame with no ring: the whole method on the frame halved, where a
+// blurred edge is twice as steep and the noise half as strong. A ring blurred by motion or
+// focus to a few grey levels a pixel is below every threshold at full resolution and above them
+// there. Taken only for a ring in full view with its concentric partner (where its face lies in
+// the frame), at least minSemiAxis, and not backed by the full-resolution edges (support under
+// selection.minSupportRing): a partly hidden ring's fit at half scale is loose, small rings are
+// what half scale loses, and what the full resolution backs it has already judged.
+struct BlurredLookOptions {
+  // Off by default: a frame without a ring pays a whole search of the halved frame, which at
+  // the second look's thresholds puts ring mode over 1.5x cv::Canny (docs/hard-cases.md).
+  bool enabled = false;
+  // Least semi-major axis, full-resolution pixels, of a ring taken from the halved frame
+  // (tuned on the hard yardstick's seeds 1 and 3; docs/hard-cases.md).
+  double minSemiAxis = 20.0;
+  // Frames (and a tracker's windows) whose short side is under this many pixels are not halved.
+  // Not tuned: every yardstick still and bench frame is larger.
+  int minShortSide = 240;
+
+  std::string Check() const;
+};
+
 struct DetectorOptions {
   EdgeOptions edges;
   ArcOptions arcs;
@@ -193,6 +214,7 @@ struct DetectorOptions {
   FaintSideOptions faintSide;
   HatchLookOptions hatchLook;
   LoneDiskOptions loneDisk;
+  BlurredLookOptions blurredLook;
 
   // The first problem of any stage's options, or an empty string.
   std::string Check() const;
@@ -286,6 +308,9 @@ class EllipseDetector {
   // Ring mode's answer, when it is a small ring with darkness around it, replaced by the hatch
   // found around it (HatchLookOptions), if any.
   void lookForHatch(Detection* result);
+  // Ring mode's look at the frame halved for a blurred ring (BlurredLookOptions), when no
+  // other look found one; its ring, if taken, into `result`.
+  void findBlurredRing(const cv::Mat& image, Detection* result);
   // Ring mode at a reduced scale, refitted at full resolution (CoarseOptions); false when the
   // frame is small enough for the direct path.
   bool detectCoarse(const cv::Mat& image, Detection* out);
@@ -365,6 +390,10 @@ class EllipseDetector {
   cv::Mat sampled_, sampledStorage_;  // a tracker's quick look at its ring's scale (sampleToGray)
   cv::Mat reductionScratch_;          // reduceToGray's halves on the way to reduced_
   std::unique_ptr<EllipseDetector> coarseDetector_, quickDetector_;
+  // The blurred look's halved frame and detector (BlurredLookOptions).
+  cv::Mat blurredReduced_;
+  std::unique_ptr<EllipseDetector> blurredDetector_;
+  Detection blurredResult_;
   DetectedEllipse quickRing_;  // the quick look's ring, refitted at full resolution
   int lastReduction_ = 1;
   bool firstLookInDoubt_ = false;

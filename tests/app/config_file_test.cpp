@@ -50,3 +50,15 @@ TEST_CASE("a key with a newline is named escaped, in one line (found by config_f
   CHECK(dockring::applyConfig(nlohmann::json::parse(R"({"a\tb": {}})"), &o) ==
         "unknown section 'a\\tb'");
 }
+
+TEST_CASE("blurred_look is set from the config, and its bad values are named") {
+  dockring::DetectorOptions o;
+  REQUIRE(
+      dockring::applyConfig({{"blurred_look", {{"enabled", true}, {"min_semi_axis", 30.0}}}}, &o)
+          .empty());
+  CHECK(o.blurredLook.enabled);
+  CHECK(o.blurredLook.minSemiAxis == 30.0);
+  CHECK(dockring::optionsToJson(o)["blurred_look"]["enabled"] == true);
+  CHECK(dockring::applyConfig({{"blurred_look", {{"min_short_side", 2}}}}, &o)
+            .find("blurred_look.min_short_side") != std::string::npos);
+}

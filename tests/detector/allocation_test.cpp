@@ -59,7 +59,8 @@ namespace dockring {
 
 namespace {
 
-// 30 frames of one size: a ring moving and growing over clutter (bars, blobs) and noise.
+// 30 frames of one size: a ring moving and growing over clutter (bars, blobs) and noise; every
+// tenth without it, so that the looks of a frame with no ring run too.
 std::vector<cv::Mat> approachFrames() {
   std::mt19937 random(5);
   std::uniform_real_distribution<double> u(0, 1);
@@ -71,8 +72,10 @@ std::vector<cv::Mat> approachFrames() {
       cv::line(img, a, b, cv::Scalar(40 + 180 * u(random)), 3);
     }
     const Ellipse ring{200 + 2.0 * i, 170 + 1.0 * i, 40 + 2.0 * i, 30 + 1.5 * i, 0.3};
-    test::fillEllipse(img, {ring.x, ring.y, ring.a * 1.35, ring.b * 1.35, ring.angleRad}, 210);
-    test::fillEllipse(img, ring, 35);
+    if (i % 10 != 9) {
+      test::fillEllipse(img, {ring.x, ring.y, ring.a * 1.35, ring.b * 1.35, ring.angleRad}, 210);
+      test::fillEllipse(img, ring, 35);
+    }
     test::addNoise(img, 4, 100 + i);
     frames.push_back(img);
   }

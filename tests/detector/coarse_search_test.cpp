@@ -193,4 +193,82 @@ TEST_CASE("frames within coarse.max_pixels and no quick look take the direct pat
   CHECK(bad.Check() == "coarse.max_pixels must be >= 4096");
 }
 
+namespace {
+
+// A faint ring (hatch 96 inside a face of 112, 1.3x, on a body of 98) smeared along x by a
+// motion of `motion` pixels, with noise of sigma 2.5: a few grey levels a pixel across its edges.
+cv::Mat smearedFaintRing(cv::Size size, const Ellipse& inner, int motion) {
+  cv::Mat img(size, CV_8UC1, cv::Scalar(98));
+  Ellipse face = inner;
+  face.a *= 1.3;
+  face.b *= 1.3;
+  test::fillEllipse(img, face, 112);
+  test::fillEllipse(img, inner, 96);
+  const cv::Mat kernel = cv::Mat::ones(1, motion, CV_32F) / motion;
+  cv::filter2D(img, img, -1, kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  test::addNoise(img, 2.5, 7);
+  return img;
+}
+
+DetectorOptions blurredLookOn() {
+  DetectorOptions o;
+  o.blurredLook.enabled = true;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("a faint ring smeared by motion: found on the frame halved, missed without it",
+          "[coarse][blurred]") {
+  const Ellipse truth{331.2, 242.7, 44.0, 37.0, 0.3};
+  const cv::Mat frame = smearedFaintRing({640, 480}, truth, 12);
+  EllipseDetector detector(blurredLookOn()), without;
+  CHECK(without.detect(frame, DetectMode::Ring).ellipses.empty());
+  const Detection d = detector.detect(frame, DetectMode::Ring);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(detector.lastReduction() == 2);
+  CHECK(ellipseIoU(d.ellipses[0].ellipse, truth) > 0.85);
+  // Its arcs are drawn in full-resolution coordinates, on the ring.
+  REQUIRE(!detector.arcs().points.empty());
+  for (const cv::Point& p : detector.arcs().points) CHECK(std::abs(p.x - truth.x) < 70);
+}
+
+TEST_CASE(
+    "the halved frame answers no ring under min_semi_axis, nor on a frame under "
+    "min_short_side; a sharp ring is the full resolution's",
+    "[coarse][blurred]") {
+  const cv::Mat smallRing = smearedFaintRing({640, 480}, {331.2, 242.7, 15.0, 13.0, 0.3}, 8);
+  const cv::Mat smallFrame = smearedFaintRing({320, 200}, {150.2, 100.7, 44.0, 37.0, 0.3}, 12);
+  EllipseDetector detector(blurredLookOn());
+  CHECK(detector.detect(smallRing, DetectMode::Ring).ellipses.empty());
+  CHECK(detector.detect(smallFrame, DetectMode::Ring).ellipses.empty());
+  // Both are answered from the halved frame with the bounds lowered: the bounds said no.
+  DetectorOptions lowered = blurredLookOn();
+  lowered.blurredLook.minSemiAxis = 0;
+  lowered.blurredLook.minShortSide = 16;
+  EllipseDetector anySize(lowered);
+  CHECK(anySize.detect(smallRing, DetectMode::Ring).ellipses.size() == 1);
+  CHECK(anySize.lastReduction() == 2);
+  CHECK(anySize.detect(smallFrame, DetectMode::Ring).ellipses.size() == 1);
+  CHECK(anySize.lastReduction() == 2);
+  // A sharp ring is the full resolution's answer.
+  const cv::Mat sharp = test::ringScene({640, 480}, {331.2, 242.7, 44.0, 37.0, 0.3}, 2.0, 3);
+  REQUIRE(detector.detect(sharp, DetectMode::Ring).ellipses.size() == 1);
+  CHECK(detector.lastReduction() == 1);
+}
+
+TEST_CASE("blurred_look is off by default and its options are checked", "[coarse][blurred]") {
+  BlurredLookOptions o;
+  CHECK(!o.enabled);
+  CHECK(o.Check().empty());
+  o.minSemiAxis = -1;
+  CHECK(!o.Check().empty());
+  o = {};
+  o.minShortSide = 4;
+  CHECK(!o.Check().empty());
+  DetectorOptions d;
+  d.blurredLook.minShortSide = 4;
+  CHECK(d.Check().find("blurred_look") != std::string::npos);
+}
+
 }  // namespace dockring

@@ -59,6 +59,9 @@ double fading(int x) {
 dockring::Detection detectWith(const cv::Mat& image, bool faintSide) {
   dockring::DetectorOptions options;
   options.faintSide.enabled = faintSide;
+  // With blurred_look on, the frame halved finds this ring too (its faint side is twice as
+  // steep there): the rule at full resolution is what is tested.
+  options.blurredLook.enabled = false;
   dockring::EllipseDetector detector(options);
   return detector.detect(image, DetectMode::Ring);
 }
