@@ -115,6 +115,8 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"second_look", "replace_scale", &o.secondLook.replaceScale},
       {"second_look", "near_miss_support", &o.secondLook.nearMissSupport},
       {"second_look", "require_partner", &o.secondLook.requirePartner},
+      {"second_look", "texture_block", &o.secondLook.textureBlock},
+      {"second_look", "max_texture_density", &o.secondLook.maxTextureDensity},
       {"hatch_look", "enabled", &o.hatchLook.enabled},
       {"hatch_look", "min_scale", &o.hatchLook.minScale},
       {"hatch_look", "max_scale", &o.hatchLook.maxScale},

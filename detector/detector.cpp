@@ -102,6 +102,10 @@ std::string SecondLookOptions::Check() const {
     return "second_look.small_ring_share must be in [0, 1)";
   }
   if (minArcLength < 3) return "second_look.min_arc_length must be >= 3";
+  if (textureBlock < 4) return "second_look.texture_block must be >= 4";
+  if (!(maxTextureDensity > 0 && maxTextureDensity <= 1)) {
+    return "second_look.max_texture_density must be in (0, 1]";
+  }
   if (!(replaceScale >= 1)) return "second_look.replace_scale must be >= 1";
   if (!(nearMissSupport >= 0 && nearMissSupport <= 1)) {
     return "second_look.near_miss_support must be in [0, 1]";
@@ -316,6 +320,10 @@ void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOption
         firstLookEdgesSaved_ = true;
       }
       rethresholdEdges(edgeOptions.cannyLow, edgeOptions.cannyHigh, &edges_);
+      if (options_.secondLook.maxTextureDensity < 1) {
+        clearDenseBlocks(options_.secondLook.textureBlock, options_.secondLook.maxTextureDensity,
+                         &edges_.edges);
+      }
       break;
     case EdgePass::FirstLook:
       // copyTo writes into the view, which has the saved map's size and type.

@@ -76,6 +76,13 @@ struct SecondLookOptions {
   // at thresholds this low, a lone dark disk (an arm's round end, a dark part) is too easily
   // found.
   bool requirePartner = true;
+  // The second look's edges are cleared in each square block of this many pixels where they
+  // cover more than maxTextureDensity of it: at its low thresholds a textured panel's edges
+  // are most of a ring-free frame's arcs, and a ring's outline, even a small one's, covers
+  // little of a block this size. maxTextureDensity 1 keeps every edge. Chosen on the hard
+  // yardstick's seed 1 and a synth approach at 1280x720 (docs/large-frames.md).
+  int textureBlock = 64;
+  double maxTextureDensity = 0.15;
 
   std::string Check() const;
 };

@@ -479,4 +479,20 @@ double medianGradientMagnitude(const EdgeMap& edges) {
   return bin;
 }
 
+int clearDenseBlocks(int block, double maxDensity, cv::Mat* edges) {
+  int cleared = 0;
+  for (int y = 0; y < edges->rows; y += block) {
+    for (int x = 0; x < edges->cols; x += block) {
+      const cv::Rect square(x, y, std::min(block, edges->cols - x),
+                            std::min(block, edges->rows - y));
+      cv::Mat view = (*edges)(square);
+      if (cv::countNonZero(view) > maxDensity * square.area()) {
+        view.setTo(0);
+        ++cleared;
+      }
+    }
+  }
+  return cleared;
+}
+
 }  // namespace dockring

@@ -67,6 +67,11 @@ void detectEdges(const cv::Mat& image, const EdgeOptions& options, EdgeMap* out)
 // other thresholds: a second look at the same frame without its blur and Sobel passes.
 void rethresholdEdges(double cannyLow, double cannyHigh, EdgeMap* edges);
 
+// Clears the edges (255) of `edges` in each `block` x `block` square, from the top left, where
+// more than `maxDensity` of its pixels are edges: texture, which no outline fills so densely.
+// The last row and column of blocks are cut to the map. Returns how many blocks were cleared.
+int clearDenseBlocks(int block, double maxDensity, cv::Mat* edges);
+
 // The median L2 gradient magnitude (truncated to an integer) of `edges`' derivatives over every
 // 4th pixel of every 4th row, from the squared magnitude detectEdges left: on most frames flat
 // surfaces dominate, so it measures noise and fine texture.

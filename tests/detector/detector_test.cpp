@@ -1,11 +1,13 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <random>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "detector/detector.h"
 #include "eval/dataset.h"
@@ -257,4 +259,57 @@ TEST_CASE("all mode on Prasad (IoU 0.8, one-to-one): F >= 0.515") {
 TEST_CASE("all mode on Prasad+ and Tableware, not tuned on: F >= 0.655 and >= 0.59") {
   CHECK(allModeF(dockring::DatasetKind::PrasadPlus, "prasad_plus") >= 0.655);
   CHECK(allModeF(dockring::DatasetKind::Tableware, "tableware") >= 0.59);
+}
+
+namespace {
+// A faint ring (steps of 25 and 30 grey, below the first look's thresholds) right of a panel of
+// blocky texture (cells of 4 px, 60-140 grey) on flat grey.
+cv::Mat faintRingBesideTexture(const Ellipse& inner) {
+  cv::Mat img(480, 640, CV_8UC1, cv::Scalar(100));
+  Ellipse face = inner;
+  face.a *= 1.3;
+  face.b *= 1.3;
+  dockring::test::fillEllipse(img, face, 125);
+  dockring::test::fillEllipse(img, inner, 95);
+  cv::Mat cells(48, 48, CV_8UC1);
+  cv::RNG(5).fill(cells, cv::RNG::UNIFORM, 60, 141);
+  cv::resize(cells, img(cv::Rect(64, 128, 192, 192)), {192, 192}, 0, 0, cv::INTER_NEAREST);
+  dockring::test::addNoise(img, 2, 3);
+  return img;
+}
+}  // namespace
+
+TEST_CASE("the second look finds a faint ring beside texture, whose edges give it no arcs",
+          "[texture]") {
+  const Ellipse inner{440, 240, 80, 65, 0.3};
+  const cv::Mat img = faintRingBesideTexture(inner);
+  dockring::DetectorOptions o;
+  o.coarse.enabled = false;  // the full-resolution looks alone
+  dockring::DetectorOptions keepTexture = o;
+  keepTexture.secondLook.maxTextureDensity = 1;
+
+  dockring::EllipseDetector detector(o), keeping(keepTexture);
+  const auto d = detector.detect(img, DetectMode::Ring);
+  const size_t arcs = detector.arcs().arcs.size();
+  const auto k = keeping.detect(img, DetectMode::Ring);
+  const size_t arcsWithTexture = keeping.arcs().arcs.size();
+  for (const auto* found : {&d, &k}) {
+    REQUIRE(found->ellipses.size() == 1);
+    CHECK(found->ellipses[0].secondLook);
+    CHECK(std::hypot(found->ellipses[0].ellipse.x - inner.x,
+                     found->ellipses[0].ellipse.y - inner.y) < 2);
+    CHECK(found->ellipses[0].ellipse.a == Approx(inner.a).epsilon(0.05));
+  }
+  // The texture's arcs are most of the second look's when its blocks are kept.
+  INFO(arcs << " " << arcsWithTexture);
+  CHECK(arcsWithTexture > 3 * arcs);
+}
+
+TEST_CASE("the second look's texture options are checked") {
+  dockring::DetectorOptions o;
+  o.secondLook.textureBlock = 2;
+  CHECK(o.Check() == "second_look.texture_block must be >= 4");
+  o.secondLook.textureBlock = 32;
+  o.secondLook.maxTextureDensity = 0;
+  CHECK(o.Check() == "second_look.max_texture_density must be in (0, 1]");
 }

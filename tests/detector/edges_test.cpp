@@ -3,6 +3,7 @@
 #include <vector>
 
 #include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "detector/edges.h"
 #include "tests/test_scenes.h"
@@ -282,4 +283,31 @@ TEST_CASE("the median gradient magnitude is that of every 4th pixel of every 4th
   const double median = std::floor(magnitudes[magnitudes.size() / 2]);
   CHECK(median > 5);
   CHECK(dockring::medianGradientMagnitude(map) == median);
+}
+
+TEST_CASE("dense blocks of edges are cleared, a small ring's outline and cut blocks kept apart",
+          "[texture]") {
+  // 100 x 70: blocks of 32 from the top left, the last column 4 wide and the last row 6 high.
+  cv::Mat edges(70, 100, CV_8UC1, cv::Scalar(0));
+  // Two concentric circles of radius 12 and 8 (a small ring's two edges) in the first block.
+  cv::circle(edges, {16, 16}, 12, cv::Scalar(255), 1);
+  cv::circle(edges, {16, 16}, 8, cv::Scalar(255), 1);
+  // Every second pixel of the next block an edge: half its area.
+  for (int y = 0; y < 32; ++y) {
+    for (int x = 32 + (y % 2); x < 64; x += 2) edges.at<uchar>(y, x) = 255;
+  }
+  // The cut block at the bottom right (4 x 6) full.
+  edges(cv::Rect(96, 64, 4, 6)).setTo(255);
+  const int ringPixels = cv::countNonZero(edges(cv::Rect(0, 0, 32, 32)));
+  REQUIRE(ringPixels > 0.1 * 32 * 32);  // the outline is not sparse, yet below the bar
+
+  cv::Mat cleared = edges.clone();
+  CHECK(dockring::clearDenseBlocks(32, 0.25, &cleared) == 2);
+  CHECK(cv::countNonZero(cleared(cv::Rect(0, 0, 32, 32))) == ringPixels);
+  CHECK(cv::countNonZero(cleared(cv::Rect(32, 0, 32, 32))) == 0);
+  CHECK(cv::countNonZero(cleared(cv::Rect(96, 64, 4, 6))) == 0);
+  // At a bar above half, only the full cut block goes.
+  cleared = edges.clone();
+  CHECK(dockring::clearDenseBlocks(32, 0.6, &cleared) == 1);
+  CHECK(cv::countNonZero(cleared(cv::Rect(32, 0, 32, 32))) == 32 * 16);
 }
