@@ -62,3 +62,15 @@ TEST_CASE("blurred_look is set from the config, and its bad values are named") {
   CHECK(dockring::applyConfig({{"blurred_look", {{"min_short_side", 2}}}}, &o)
             .find("blurred_look.min_short_side") != std::string::npos);
 }
+
+TEST_CASE("the second look's texture blocks are set from the config, and bad values named") {
+  dockring::DetectorOptions o;
+  REQUIRE(dockring::applyConfig(
+              {{"second_look", {{"texture_block", 48}, {"max_texture_density", 0.3}}}}, &o)
+              .empty());
+  CHECK(o.secondLook.textureBlock == 48);
+  CHECK(o.secondLook.maxTextureDensity == 0.3);
+  CHECK(dockring::optionsToJson(o)["second_look"]["max_texture_density"] == 0.3);
+  CHECK(dockring::applyConfig({{"second_look", {{"max_texture_density", 0.0}}}}, &o)
+            .find("second_look.max_texture_density") != std::string::npos);
+}
