@@ -53,15 +53,20 @@ inline void addNoise(cv::Mat& img, double sigma, int seed) {
   f.convertTo(img, img.type());
 }
 
+// Draws a ring: its face (1.3x the inner ellipse) of grey `face`, the hatch inside of `hatch`.
+inline void fillRing(cv::Mat& img, const Ellipse& inner, double face, double hatch) {
+  Ellipse outer = inner;
+  outer.a *= 1.3;
+  outer.b *= 1.3;
+  fillEllipse(img, outer, face);
+  fillEllipse(img, inner, hatch);
+}
+
 // The docking ring as the tracker sees it: a dark hatch (25) inside the ring's bright face (190,
 // 1.3x the inner ellipse) on a mid-gray background (70), with noise of `sigma` from `seed`.
 inline cv::Mat ringScene(cv::Size size, const Ellipse& inner, double sigma, int seed) {
   cv::Mat img(size, CV_8UC1, cv::Scalar(70));
-  Ellipse face = inner;
-  face.a *= 1.3;
-  face.b *= 1.3;
-  fillEllipse(img, face, 190);
-  fillEllipse(img, inner, 25);
+  fillRing(img, inner, 190, 25);
   addNoise(img, sigma, seed);
   return img;
 }

@@ -266,11 +266,7 @@ namespace {
 // blocky texture (cells of 4 px, 60-140 grey) on flat grey.
 cv::Mat faintRingBesideTexture(const Ellipse& inner) {
   cv::Mat img(480, 640, CV_8UC1, cv::Scalar(100));
-  Ellipse face = inner;
-  face.a *= 1.3;
-  face.b *= 1.3;
-  dockring::test::fillEllipse(img, face, 125);
-  dockring::test::fillEllipse(img, inner, 95);
+  dockring::test::fillRing(img, inner, 125, 95);
   cv::Mat cells(48, 48, CV_8UC1);
   cv::RNG(5).fill(cells, cv::RNG::UNIFORM, 60, 141);
   cv::resize(cells, img(cv::Rect(64, 128, 192, 192)), {192, 192}, 0, 0, cv::INTER_NEAREST);

@@ -201,11 +201,7 @@ TEST_CASE(
   // A faint frame: its edges stay under Canny's high threshold, so the full search finds
   // nothing, while the rise across the boundary is above the normals' contrast.
   cv::Mat faint(480, 640, CV_8UC1, cv::Scalar(80));
-  Ellipse face = ring;
-  face.a *= 1.3;
-  face.b *= 1.3;
-  dockring::test::fillEllipse(faint, face, 108);
-  dockring::test::fillEllipse(faint, ring, 80);
+  dockring::test::fillRing(faint, ring, 108, 80);
   REQUIRE(dockring::EllipseDetector(firstLookOnly)
               .detect(faint, dockring::DetectMode::Ring)
               .ellipses.empty());
