@@ -479,12 +479,25 @@ double medianGradientMagnitude(const EdgeMap& edges) {
   return bin;
 }
 
+namespace {
+// The start of block i of n over `length` pixels: the last block takes the remainder, so it is
+// from half a block to one and a half blocks long.
+int blockStart(int i, int n, int block, int length) {
+  return i == n ? length : i * block;
+}
+}  // namespace
+
 int clearDenseBlocks(int block, double maxDensity, cv::Mat* edges) {
+  // A sliver of a block at the map's end would be "dense" with any edge crossing it.
+  const int across = std::max(1, (edges->cols + block / 2) / block);
+  const int down = std::max(1, (edges->rows + block / 2) / block);
   int cleared = 0;
-  for (int y = 0; y < edges->rows; y += block) {
-    for (int x = 0; x < edges->cols; x += block) {
-      const cv::Rect square(x, y, std::min(block, edges->cols - x),
-                            std::min(block, edges->rows - y));
+  for (int j = 0; j < down; ++j) {
+    const int y0 = blockStart(j, down, block, edges->rows);
+    const int y1 = blockStart(j + 1, down, block, edges->rows);
+    for (int i = 0; i < across; ++i) {
+      const int x0 = blockStart(i, across, block, edges->cols);
+      const cv::Rect square(x0, y0, blockStart(i + 1, across, block, edges->cols) - x0, y1 - y0);
       cv::Mat view = (*edges)(square);
       if (cv::countNonZero(view) > maxDensity * square.area()) {
         view.setTo(0);

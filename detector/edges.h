@@ -69,7 +69,8 @@ void rethresholdEdges(double cannyLow, double cannyHigh, EdgeMap* edges);
 
 // Clears the edges (255) of `edges` in each `block` x `block` square, from the top left, where
 // more than `maxDensity` of its pixels are edges: texture, which no outline fills so densely.
-// The last row and column of blocks are cut to the map. Returns how many blocks were cleared.
+// The last block of each row and column takes the map's remainder: from half a block to one and
+// a half blocks. Returns how many blocks were cleared.
 int clearDenseBlocks(int block, double maxDensity, cv::Mat* edges);
 
 // The median L2 gradient magnitude (truncated to an integer) of `edges`' derivatives over every

@@ -285,9 +285,9 @@ TEST_CASE("the median gradient magnitude is that of every 4th pixel of every 4th
   CHECK(dockring::medianGradientMagnitude(map) == median);
 }
 
-TEST_CASE("dense blocks of edges are cleared, a small ring's outline and cut blocks kept apart",
+TEST_CASE("dense blocks of edges are cleared, a small ring's outline and slivers kept",
           "[texture]") {
-  // 100 x 70: blocks of 32 from the top left, the last column 4 wide and the last row 6 high.
+  // 100 x 70 in blocks of 32: columns [0, 32), [32, 64), [64, 100); rows [0, 32), [32, 70).
   cv::Mat edges(70, 100, CV_8UC1, cv::Scalar(0));
   // Two concentric circles of radius 12 and 8 (a small ring's two edges) in the first block.
   cv::circle(edges, {16, 16}, 12, cv::Scalar(255), 1);
@@ -296,18 +296,25 @@ TEST_CASE("dense blocks of edges are cleared, a small ring's outline and cut blo
   for (int y = 0; y < 32; ++y) {
     for (int x = 32 + (y % 2); x < 64; x += 2) edges.at<uchar>(y, x) = 255;
   }
-  // The cut block at the bottom right (4 x 6) full.
+  // A full 4 x 6 patch in the bottom right corner: a sliver, part of the last block (36 x 38).
   edges(cv::Rect(96, 64, 4, 6)).setTo(255);
   const int ringPixels = cv::countNonZero(edges(cv::Rect(0, 0, 32, 32)));
   REQUIRE(ringPixels > 0.1 * 32 * 32);  // the outline is not sparse, yet below the bar
 
   cv::Mat cleared = edges.clone();
-  CHECK(dockring::clearDenseBlocks(32, 0.25, &cleared) == 2);
+  CHECK(dockring::clearDenseBlocks(32, 0.25, &cleared) == 1);
   CHECK(cv::countNonZero(cleared(cv::Rect(0, 0, 32, 32))) == ringPixels);
   CHECK(cv::countNonZero(cleared(cv::Rect(32, 0, 32, 32))) == 0);
-  CHECK(cv::countNonZero(cleared(cv::Rect(96, 64, 4, 6))) == 0);
-  // At a bar above half, only the full cut block goes.
+  CHECK(cv::countNonZero(cleared(cv::Rect(96, 64, 4, 6))) == 24);
+  // At a bar above half, nothing goes.
   cleared = edges.clone();
-  CHECK(dockring::clearDenseBlocks(32, 0.6, &cleared) == 1);
-  CHECK(cv::countNonZero(cleared(cv::Rect(32, 0, 32, 32))) == 32 * 16);
+  CHECK(dockring::clearDenseBlocks(32, 0.6, &cleared) == 0);
+  CHECK(cv::countNonZero(cleared) == cv::countNonZero(edges));
+
+  // 80 x 40: a remainder of half a block (columns [64, 80)) is a block of its own, one row.
+  cv::Mat narrow(40, 80, CV_8UC1, cv::Scalar(0));
+  narrow(cv::Rect(64, 0, 16, 32)).setTo(255);  // 512 of the block's 640 pixels
+  narrow(cv::Rect(0, 0, 32, 32)).row(5).setTo(255);
+  CHECK(dockring::clearDenseBlocks(32, 0.25, &narrow) == 1);
+  CHECK(cv::countNonZero(narrow) == 32);
 }
