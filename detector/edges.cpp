@@ -488,6 +488,7 @@ int blockStart(int i, int n, int block, int length) {
 }  // namespace
 
 int clearDenseBlocks(int block, double maxDensity, cv::Mat* edges) {
+  if (edges->empty()) return 0;
   // A sliver of a block at the map's end would be "dense" with any edge crossing it.
   const int across = std::max(1, (edges->cols + block / 2) / block);
   const int down = std::max(1, (edges->rows + block / 2) / block);

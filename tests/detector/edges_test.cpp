@@ -317,4 +317,6 @@ TEST_CASE("dense blocks of edges are cleared, a small ring's outline and slivers
   narrow(cv::Rect(0, 0, 32, 32)).row(5).setTo(255);
   CHECK(dockring::clearDenseBlocks(32, 0.25, &narrow) == 1);
   CHECK(cv::countNonZero(narrow) == 32);
+  cv::Mat none;
+  CHECK(dockring::clearDenseBlocks(32, 0.25, &none) == 0);
 }
