@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "detector/grey_samples.h"
 
@@ -312,11 +313,12 @@ void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOption
       firstLookEdgesSaved_ = false;
       break;
     case EdgePass::Rethreshold:
-      // Saved only for the thin-band look, the one look that needs the first look's map again.
+      // Kept only for the thin-band look, the one look that needs the first look's map again:
+      // the rethreshold writes every mark of another buffer, swapped in (no copy).
       if (!firstLookEdgesSaved_ && options_.thinBand.enabled) {
         // Into storage that only grows: a tracker's windows change size from frame to frame.
         viewInto(&firstLookStorage_, edges_.edges.size(), CV_8UC1, &firstLookEdges_);
-        edges_.edges.copyTo(firstLookEdges_);
+        std::swap(edges_.edges, firstLookEdges_);
         firstLookEdgesSaved_ = true;
       }
       rethresholdEdges(edgeOptions.cannyLow, edgeOptions.cannyHigh, &edges_);
@@ -326,8 +328,8 @@ void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOption
       }
       break;
     case EdgePass::FirstLook:
-      // copyTo writes into the view, which has the saved map's size and type.
-      if (firstLookEdgesSaved_) firstLookEdges_.copyTo(edges_.edges);
+      // The next detectEdges views its own storage again, wherever this map lies.
+      if (firstLookEdgesSaved_) std::swap(edges_.edges, firstLookEdges_);
       firstLookEdgesSaved_ = false;
       break;
   }
