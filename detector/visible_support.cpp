@@ -83,10 +83,11 @@ void sampleStates(const EdgeMap& edges, const Ellipse& e, Polarity polarity,
 // appended to `states` past its n sample states, and removed again.
 double greyOutside(const cv::Mat& gray, const Ellipse& e, int n, std::vector<uint8_t>* states) {
   const double out = std::clamp(0.1 * e.b, 3.0, 6.0);
+  const EllipseFrame frame(e);  // ellipsePoint's and ellipseNormal's values, one sincos a sample
   for (int k = 0; k < n; ++k) {
     if ((*states)[k] != kBacked) continue;
-    const double t = 2 * M_PI * k / n;
-    const Eigen::Vector2d p = ellipsePoint(e, t) + out * ellipseNormal(e, t);
+    const double t = 2 * M_PI * k / n, ct = std::cos(t), st = std::sin(t);
+    const Eigen::Vector2d p = frame.point(ct, st) + out * frame.normal(ct, st);
     const int x = cvRound(p.x()), y = cvRound(p.y());
     if (x < 0 || y < 0 || x >= gray.cols || y >= gray.rows) continue;
     states->push_back(gray.ptr<uchar>(y)[x]);
@@ -104,8 +105,10 @@ double greyOutside(const cv::Mat& gray, const Ellipse& e, int n, std::vector<uin
 double greyAlong(const cv::Mat& gray, const Ellipse& e, int n, int first, int len) {
   double sum = 0;
   int count = 0;
+  const EllipseFrame frame(e);
   for (int i = 0; i < len; ++i) {
-    const Eigen::Vector2d p = ellipsePoint(e, 2 * M_PI * ((first + i) % n) / n);
+    const double t = 2 * M_PI * ((first + i) % n) / n;
+    const Eigen::Vector2d p = frame.point(std::cos(t), std::sin(t));
     const int x = cvRound(p.x()), y = cvRound(p.y());
     if (x < 0 || y < 0 || x >= gray.cols || y >= gray.rows) continue;
     sum += gray.ptr<uchar>(y)[x];
@@ -118,7 +121,9 @@ double greyAlong(const cv::Mat& gray, const Ellipse& e, int n, int first, int le
 
 bool crossedAt(const EdgeMap& edges, const Ellipse& e, double t,
                const VisibleSupportOptions& options) {
-  const Eigen::Vector2d p = ellipsePoint(e, t), nrm = ellipseNormal(e, t);
+  const EllipseFrame frame(e);
+  const double ct = std::cos(t), st = std::sin(t);
+  const Eigen::Vector2d p = frame.point(ct, st), nrm = frame.normal(ct, st);
   const Eigen::Vector2d tng(-nrm.y(), nrm.x());
   const int reach = static_cast<int>(std::clamp(options.crossingReach * e.b, 3.0, 10.0));
   const int w = edges.edges.cols, h = edges.edges.rows;
