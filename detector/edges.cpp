@@ -299,47 +299,108 @@ void suppressSparseRow(const short* gx, const short* gy, const int* m, int strid
   }
 }
 
-// Canny's marks for rows [y0, y1) (reading the magnitude a row beyond them), as suppressRow
-// makes them; the edges (2) are the hysteresis' seeds, pushed on `seeds`.
-void suppressNonMaxima(const cv::Mat& dx, const cv::Mat& dy, int lowSq, int highSq, int y0, int y1,
-                       EdgeMap* out, std::vector<cv::Point>* seeds) {
-  const int w = dx.cols;
-  // Elements from one magnitude row to the next: the view's storage may be wider than w + 2.
-  const int stride = static_cast<int>(out->magnitude.step1());
+// Pushes the edges (2) among the marks [x0, x1) of row y on `seeds`.
+void gatherSeeds(const uchar* mark, int x0, int x1, int y, std::vector<cv::Point>* seeds) {
   static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "mark k of a word is its byte k");
   constexpr uint64_t kEdgeBits = 0x0202020202020202;  // marks are 0, 1, 2: bit 1 is an edge
+  int x = x0;
+  for (; x + 8 <= x1; x += 8) {  // edges are sparse: eight marks read at a time
+    uint64_t word;
+    std::memcpy(&word, mark + x, sizeof word);
+    for (word &= kEdgeBits; word != 0; word &= word - 1) {
+      seeds->emplace_back(x + (__builtin_ctzll(word) >> 3), y);
+    }
+  }
+  for (; x < x1; ++x) {
+    if (mark[x] == 2) seeds->emplace_back(x, y);
+  }
+}
+
+// Canny's marks, as suppressRow makes them, for the pixels [x0, x1) of rows [y0, y1) (reading
+// the magnitude a pixel beyond them); its edges (2) pushed on `seeds`.
+void suppressSpan(int lowSq, int highSq, int x0, int x1, int y0, int y1, EdgeMap* out,
+                  std::vector<cv::Point>* seeds) {
+  const int w = x1 - x0;
+  // Elements from one magnitude row to the next: the view's storage may be wider than w + 2.
+  const int stride = static_cast<int>(out->magnitude.step1());
   for (int y = y0; y < y1; ++y) {
     uchar* mark = out->edges.ptr<uchar>(y);
-    const short* gx = dx.ptr<short>(y);
-    const short* gy = dy.ptr<short>(y);
-    const int* m = out->magnitude.ptr<int>(y + 1) + 1;
+    const short* gx = out->dx.ptr<short>(y) + x0;
+    const short* gy = out->dy.ptr<short>(y) + x0;
+    const int* m = out->magnitude.ptr<int>(y + 1) + 1 + x0;
     // Visiting a candidate costs about what kDenseShare pixels of the branch-free pass do
-    // (measured at 1280x720): a row with more candidates than that share takes the latter.
-    const int candidates = markCandidateRow(m, w, lowSq, mark);
+    // (measured at 1280x720): a span with more candidates than that share takes the latter.
+    const int candidates = markCandidateRow(m, w, lowSq, mark + x0);
     if (candidates * kDenseShare > w) {
-      suppressRow(gx, gy, m, stride, w, lowSq, highSq, mark);
+      suppressRow(gx, gy, m, stride, w, lowSq, highSq, mark + x0);
     } else if (candidates > 0) {
-      suppressSparseRow(gx, gy, m, stride, w, highSq, mark);
+      suppressSparseRow(gx, gy, m, stride, w, highSq, mark + x0);
     }
-    int x = 0;
-    for (; x + 8 <= w; x += 8) {  // edges are sparse: eight marks read at a time
-      uint64_t word;
-      std::memcpy(&word, mark + x, sizeof word);
-      for (word &= kEdgeBits; word != 0; word &= word - 1) {
-        seeds->emplace_back(x + (__builtin_ctzll(word) >> 3), y);
+    if (seeds) gatherSeeds(mark, x0, x1, y, seeds);
+  }
+}
+
+// True when a magnitude of [m, m + w) exceeds t.
+DOCKRING_VECTOR_CLONES bool anyAbove(const int* __restrict m, int w, int t) {
+  int any = 0;
+  for (int x = 0; x < w; ++x) any |= m[x] > t;
+  return any != 0;
+}
+
+// The suppression is made block by block, and only where it can matter: in the blocks holding a
+// pixel above the high threshold (the hysteresis' seeds), and in those the hysteresis reaches
+// from them. Elsewhere (most of a frame at a second look's low thresholds, where noise makes
+// candidates of a tenth of the pixels) the marks stay kUnsuppressed. The edges are the same.
+constexpr int kBlockCols = 64, kBlockRows = 32;
+constexpr uchar kUnsuppressed = 3;
+
+// Marks for the block rows [b0, b1): each block with a seed suppressed, the others left
+// kUnsuppressed (out->seededBlocks their flags); the seeds pushed on `seeds`.
+void suppressSeededBlocks(int lowSq, int highSq, int b0, int b1, EdgeMap* out,
+                          std::vector<cv::Point>* seeds) {
+  const int w = out->dx.cols, h = out->dx.rows;
+  const int across = (w + kBlockCols - 1) / kBlockCols;
+  for (int by = b0; by < b1; ++by) {
+    const int y0 = by * kBlockRows, y1 = std::min(h, y0 + kBlockRows);
+    uchar* seeded = &out->seededBlocks[static_cast<size_t>(by) * across];
+    std::fill(seeded, seeded + across, 0);
+    for (int y = y0; y < y1; ++y) {
+      const int* m = out->magnitude.ptr<int>(y + 1) + 1;
+      for (int bx = 0; bx < across; ++bx) {
+        if (seeded[bx]) continue;
+        const int x0 = bx * kBlockCols;
+        seeded[bx] = anyAbove(m + x0, std::min(w, x0 + kBlockCols) - x0, highSq);
       }
     }
-    for (; x < w; ++x) {
-      if (mark[x] == 2) seeds->emplace_back(x, y);
+    // Runs of blocks alike, one call a row each.
+    for (int bx = 0; bx < across;) {
+      int end = bx + 1;
+      while (end < across && seeded[end] == seeded[bx]) ++end;
+      const int x0 = bx * kBlockCols, x1 = std::min(w, end * kBlockCols);
+      if (seeded[bx]) {
+        suppressSpan(lowSq, highSq, x0, x1, y0, y1, out, seeds);
+      } else {
+        for (int y = y0; y < y1; ++y)
+          std::memset(out->edges.ptr<uchar>(y) + x0, kUnsuppressed, x1 - x0);
+      }
+      bx = end;
     }
   }
 }
 
 // Canny's hysteresis: every candidate (1) 8-connected to an edge (2) becomes one, from the
-// seeds on `stack` (emptied). Which candidates end up edges does not depend on the seeds' order.
-void followEdges(std::vector<cv::Point>* stack, cv::Mat* marks) {
+// seeds on `stack` (emptied), suppressing each block it reaches that is not yet. Which
+// candidates end up edges does not depend on the seeds' order.
+void followEdges(int lowSq, int highSq, std::vector<cv::Point>* stack, EdgeMap* out) {
+  cv::Mat* marks = &out->edges;
   const int w = marks->cols, h = marks->rows;
   const auto visit = [&](uchar* row, int nx, int ny) {
+    if (row[nx] == kUnsuppressed) {
+      // A block without a seed of its own: none of its marks is an edge yet.
+      const int bx = nx / kBlockCols, by = ny / kBlockRows;
+      suppressSpan(lowSq, highSq, bx * kBlockCols, std::min(w, (bx + 1) * kBlockCols),
+                   by * kBlockRows, std::min(h, (by + 1) * kBlockRows), out, nullptr);
+    }
     if (row[nx] != 1) return;
     row[nx] = 2;
     stack->emplace_back(nx, ny);
@@ -363,37 +424,40 @@ void followEdges(std::vector<cv::Point>* stack, cv::Mat* marks) {
   }
 }
 
-// Marks of rows [y0, y1) made 255 for an edge (2), 0 for the rest (0 and 1).
+// Marks of rows [y0, y1) made 255 for an edge (2), 0 for the rest.
 DOCKRING_VECTOR_CLONES void finishMarks(int y0, int y1, cv::Mat* marks) {
   // The width read once: a store through uchar* may alias marks->cols, which would otherwise be
   // reloaded on every pixel and keep the loop from vectorising.
   const int w = marks->cols;
   for (int y = y0; y < y1; ++y) {
     uchar* row = marks->ptr<uchar>(y);
-    for (int x = 0; x < w; ++x) row[x] = static_cast<uchar>(-(row[x] >> 1));
+    for (int x = 0; x < w; ++x) row[x] = static_cast<uchar>(-(row[x] == 2));
   }
 }
 
 // Canny's last two steps on the derivatives in `out` (dx, dy): a pixel whose squared L2
 // magnitude exceeds low^2 and is a maximum across the edge is a candidate; candidates
-// 8-connected to one above high^2 become edges (255). The per-row passes run in
-// out->stripes bands; the hysteresis, which crosses them, on the calling thread.
-// out->magnitude holds their squared magnitude, as detectEdges leaves it.
+// 8-connected to one above high^2 become edges (255). The seeded blocks are suppressed in
+// out->stripes bands of block rows; the hysteresis, which crosses them, runs on the calling
+// thread. out->magnitude holds their squared magnitude, as detectEdges leaves it.
 void cannyFromDerivatives(double low, double high, EdgeMap* out) {
-  const int h = out->dx.rows;
+  const int h = out->dx.rows, w = out->dx.cols;
   // Squared magnitudes are integers: v > t^2 exactly when v > floor(t^2).
   const int lowSq = static_cast<int>(std::min(std::floor(low * low), 2147483647.0));
   const int highSq = static_cast<int>(std::min(std::floor(high * high), 2147483647.0));
-  // Marks: 0 no edge, 1 candidate, 2 edge. Written into out->edges, made 0/255 at the end.
+  // Marks: 0 no edge, 1 candidate, 2 edge, kUnsuppressed. Written into out->edges, made 0/255
+  // at the end.
   const int stripes = out->stripes;
   if (static_cast<int>(out->stripeSeeds.size()) < stripes) out->stripeSeeds.resize(stripes);
-  forStripes(h, stripes, [&](int y0, int y1, int s) {
+  const int down = (h + kBlockRows - 1) / kBlockRows;
+  out->seededBlocks.resize(static_cast<size_t>(down) * ((w + kBlockCols - 1) / kBlockCols));
+  forStripes(down, stripes, [&](int b0, int b1, int s) {
     out->stripeSeeds[s].clear();
-    suppressNonMaxima(out->dx, out->dy, lowSq, highSq, y0, y1, out, &out->stripeSeeds[s]);
+    suppressSeededBlocks(lowSq, highSq, b0, b1, out, &out->stripeSeeds[s]);
   });
   // Each stripe's seeds are grown in place: the edges do not depend on the seeds' order, and
   // at a second look's low thresholds there are too many to copy into one stack.
-  for (int s = 0; s < stripes; ++s) followEdges(&out->stripeSeeds[s], &out->edges);
+  for (int s = 0; s < stripes; ++s) followEdges(lowSq, highSq, &out->stripeSeeds[s], out);
   forStripes(h, stripes, [&](int y0, int y1, int) { finishMarks(y0, y1, &out->edges); });
 }
 

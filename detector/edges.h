@@ -44,6 +44,8 @@ struct EdgeMap {
   // scratch: each stripe's hysteresis seeds, the stack its edges grow from
   std::vector<std::vector<cv::Point>> stripeSeeds;
   int stripes = 1;  // the stripes the last detectEdges split the frame into, reused by rethreshold
+  // scratch: which blocks of the frame hold a pixel above the high threshold, block rows first
+  std::vector<unsigned char> seededBlocks;
   // The allocations behind gray, dx, dy, edges, rowBlur, magnitude and columnSum, which are
   // views into them: they only grow, so search windows of varying size reuse them.
   cv::Mat storage[7];

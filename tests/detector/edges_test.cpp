@@ -217,6 +217,41 @@ TEST_CASE("the suppression gives the plain per-pixel result on sparse and dense 
   CHECK(same(map.edges, referenceCanny(map, 14, 32)));
 }
 
+TEST_CASE("the hysteresis follows a faint outline through blocks without a seed") {
+  // A faint step (20 grey levels: above the low threshold, under the high one) along a long
+  // diagonal, strong at one end: only the first rows hold seeds, so every other block the
+  // outline crosses is suppressed when the hysteresis reaches it.
+  cv::Mat img(300, 420, CV_8UC1, cv::Scalar(60));
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) {
+      if (x + y < 400) continue;
+      // Strong at the top right, fading to the faint step by row 40 (a junction would break
+      // the outline: its strong neighbour suppresses the faint part beside it).
+      img.at<uchar>(y, x) = static_cast<uchar>(y < 40 ? 200 - 3 * y : 80);
+    }
+  }
+  dockring::EdgeOptions options;
+  options.cannyLow = 40;
+  options.cannyHigh = 150;
+  for (const int stripes : {1, 3}) {
+    options.stripes = stripes;
+    dockring::EdgeMap map;
+    dockring::detectEdges(img, options, &map);
+    INFO(stripes << " stripes");
+    CHECK(same(map.edges, referenceCanny(map, 40, 150)));
+    // The faint diagonal is an edge all along, down to x = 110 (y = 290) from the strong part.
+    int rowsWithEdge = 0;
+    for (int y = 40; y < 290; ++y) rowsWithEdge += cv::countNonZero(map.edges.row(y)) > 0;
+    CHECK(rowsWithEdge == 250);
+    // Without the strong part the faint step has no seed, and no edge.
+    cv::Mat faint = img.clone();
+    faint.setTo(80, faint > 100);
+    dockring::detectEdges(faint, options, &map);
+    CHECK(cv::countNonZero(map.edges) == 0);
+    CHECK(same(map.edges, referenceCanny(map, 40, 150)));
+  }
+}
+
 TEST_CASE("a rethreshold gives the edges of a fresh pass at its thresholds") {
   // The second look keeps the first pass's magnitudes: they must be the frame's, border
   // included, and the first pass's marks must leave nothing behind.
