@@ -188,7 +188,11 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
                      (darkAround(edges_.gray, result.ellipses[0].ellipse) ||
                       largestNearMiss_ > look.replaceScale * result.ellipses[0].ellipse.a);
   firstLookInDoubt_ = mode == DetectMode::Ring && (result.ellipses.empty() || small);
-  if (firstLookInDoubt_ && look.enabled) {
+  // A marker's hatch is looked for around it first: found, the second look is spared (its ring
+  // would have had to enclose the marker to replace it: the same hatch).
+  const bool hatchFirst =
+      firstLookInDoubt_ && small && options_.hatchLook.beforeSecondLook && lookForHatch(&result);
+  if (firstLookInDoubt_ && look.enabled && !hatchFirst) {
     // A small ring may be a marker inside a faint hatch, or a port beside a ring whose shaded
     // side is faint: the second look may find the ring.
     const std::optional<DetectedEllipse> first =
@@ -220,7 +224,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
       }
     }
   }
-  if (mode == DetectMode::Ring && !result.ellipses.empty()) lookForHatch(&result);
+  if (mode == DetectMode::Ring && !result.ellipses.empty() && !hatchFirst) lookForHatch(&result);
   if (mode == DetectMode::Ring && result.ellipses.empty() && options_.thinBand.enabled) {
     findThinBandRing(image, arcOptions, &result);
   }
@@ -280,15 +284,16 @@ void EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptio
   result->ms.validate += msSince(t);
 }
 
-void EllipseDetector::lookForHatch(Detection* result) {
+bool EllipseDetector::lookForHatch(Detection* result) {
   const DetectedEllipse& marker = result->ellipses[0];
   const double shortSide = std::min(edges_.gray.cols, edges_.gray.rows);
   // The second look's own test of a small ring that may be a marker (SecondLookOptions).
   if (!options_.hatchLook.enabled ||
       marker.ellipse.a >= options_.secondLook.smallRingShare * shortSide ||
       !darkAround(edges_.gray, marker.ellipse)) {
-    return;
+    return false;
   }
+  bool found = false;
   const auto t = Clock::now();
   DetectedEllipse hatch;
   if (findHatchAround(edges_.gray, marker.ellipse, options_.hatchLook, options_.fit, validation_,
@@ -299,8 +304,10 @@ void EllipseDetector::lookForHatch(Detection* result) {
     // What is drawn: the hatch's points along the normals, as four quarter arcs.
     arcs_.points = hatchProfile_.arcs.points;
     arcs_.arcs = hatchProfile_.arcs.arcs;
+    found = true;
   }
   result->ms.validate += msSince(t);
+  return found;
 }
 
 void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOptions,

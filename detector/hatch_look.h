@@ -23,6 +23,10 @@ ProfileSearchOptions hatchProfile();
 struct HatchLookOptions {
   // Turns the look off: a small ring with darkness around it is then answered as it is.
   bool enabled = true;
+  // The look runs before the second look, which it spares when it finds the hatch; false: after
+  // it, on whichever ring the looks left (the order before 2026-12-25; the same answers on the
+  // hard yardstick and the bench's sequences, measured in docs/large-frames.md).
+  bool beforeSecondLook = true;
   // The hatch is looked for at this many times the marker's size, and up to maxScale, each
   // scale scaleStep times the last...
   double minScale = 2.0;

@@ -69,6 +69,27 @@ TEST_CASE("a marker inside a blurred hatch: the hatch is answered", "[hatch]") {
   requireMarkerAnswer(without.detect(image, DetectMode::Ring));
 }
 
+TEST_CASE("the hatch look before the second look spares it, with the same answer", "[hatch]") {
+  const cv::Mat image = markerInHatch();
+  dockring::DetectorOptions after;
+  after.hatchLook.beforeSecondLook = false;
+  dockring::EllipseDetector first, last(after);
+  const auto d = first.detect(image, DetectMode::Ring);
+  const auto l = last.detect(image, DetectMode::Ring);
+  for (const auto* found : {&d, &l}) {
+    REQUIRE(found->ellipses.size() == 1);
+    CHECK(found->ellipses[0].aroundMarker);
+  }
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, l.ellipses[0].ellipse) >= 0.99);
+  // The edge map left is the first look's where the hatch went first, the second look's
+  // (thresholds far lower: many more edges) where it went last.
+  dockring::EdgeMap firstLook;
+  dockring::detectEdges(image, first.options().edges, &firstLook);
+  const int firstEdges = cv::countNonZero(firstLook.edges);
+  CHECK(cv::countNonZero(first.edges().edges) == firstEdges);
+  CHECK(cv::countNonZero(last.edges().edges) > firstEdges);
+}
+
 TEST_CASE("a small ring on dark ground keeps its answer", "[hatch]") {
   // The same marker alone: dark around it, but no hatch edge to find.
   cv::Mat image(360, 480, CV_8UC1, cv::Scalar(180));
