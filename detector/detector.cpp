@@ -25,6 +25,11 @@ bool darkAround(const cv::Mat& gray, const Ellipse& e) {
   return around >= 0 && around < 0.5 * (inside + face);
 }
 
+// True when the two ellipses are one and the same fit.
+bool sameFit(const Ellipse& e1, const Ellipse& e2) {
+  return e1.x == e2.x && e1.y == e2.y && e1.a == e2.a && e1.b == e2.b && e1.angleRad == e2.angleRad;
+}
+
 // True when `outer` is larger than `inner` and holds its centre.
 bool encloses(const Ellipse& outer, const Ellipse& inner) {
   return outer.a > inner.a && rayDistance(outer, Eigen::Vector2d(inner.x, inner.y)) > 0;
@@ -190,8 +195,9 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   firstLookInDoubt_ = mode == DetectMode::Ring && (result.ellipses.empty() || small);
   // A marker's hatch is looked for around it first: found, the second look is spared (its ring
   // would have had to enclose the marker to replace it: the same hatch).
-  const bool hatchFirst =
-      firstLookInDoubt_ && small && options_.hatchLook.beforeSecondLook && lookForHatch(&result);
+  const bool hatchTried = firstLookInDoubt_ && small && options_.hatchLook.beforeSecondLook;
+  const Ellipse tried = hatchTried ? result.ellipses[0].ellipse : Ellipse{};
+  const bool hatchFirst = hatchTried && lookForHatch(&result);
   if (firstLookInDoubt_ && look.enabled && !hatchFirst) {
     // A small ring may be a marker inside a faint hatch, or a port beside a ring whose shaded
     // side is faint: the second look may find the ring.
@@ -224,7 +230,11 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
       }
     }
   }
-  if (mode == DetectMode::Ring && !result.ellipses.empty() && !hatchFirst) lookForHatch(&result);
+  // Looked for again unless around the very ring it was not found around (the grey is the same).
+  if (mode == DetectMode::Ring && !result.ellipses.empty() && !hatchFirst &&
+      !(hatchTried && sameFit(result.ellipses[0].ellipse, tried))) {
+    lookForHatch(&result);
+  }
   if (mode == DetectMode::Ring && result.ellipses.empty() && options_.thinBand.enabled) {
     findThinBandRing(image, arcOptions, &result);
   }
