@@ -33,10 +33,12 @@ struct HatchLookOptions {
   double maxScale = 10.0;
   double scaleStep = 1.2;
   // ... the normals reaching this share of the scaled semi-major axis either side, plus 2 px
-  // (half a step, so that the scales leave no gap between them).
-  double reachShare = 0.1;
-  // The hatch's centre lies within this share of the marker's semi-major axis of the marker's.
-  double maxCentreOffset = 0.5;
+  // (half a step, so that the scales leave no gap between them, and the centre offset below).
+  double reachShare = 0.15;
+  // The hatch's centre lies within this share of the marker's semi-major axis of the marker's:
+  // seen obliquely, a marker off the hatch's plane lies off its centre (0.59 at the bench
+  // approach's end; 0.5 and 0.1 above before 2026-12-25).
+  double maxCentreOffset = 0.65;
   // The median grey just outside the hatch (1.15 of it) exceeds that just inside (0.8) by this
   // many grey levels at least...
   double minStep = 6.0;

@@ -3,6 +3,8 @@
 // normals; a small ring on dark ground, with no hatch around it, keeps its answer.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 #include "detector/detector.h"
@@ -88,6 +90,32 @@ TEST_CASE("the hatch look before the second look spares it, with the same answer
   const int firstEdges = cv::countNonZero(firstLook.edges);
   CHECK(cv::countNonZero(first.edges().edges) == firstEdges);
   CHECK(cv::countNonZero(last.edges().edges) > firstEdges);
+}
+
+TEST_CASE("a marker off the hatch's centre: the hatch is still answered", "[hatch]") {
+  // Seen obliquely, a marker standing off the hatch's plane lies off its centre: here by 0.6 of
+  // the marker's semi-major axis (the bench's approach shows 0.59 at its end).
+  cv::Mat image = blurredHatch();
+  const double markerA = 0.16 * kHatch.a;
+  Ellipse marker = scaled(kHatch, 0.16);
+  marker.x += 0.6 * markerA * std::cos(kHatch.angleRad);
+  marker.y += 0.6 * markerA * std::sin(kHatch.angleRad);
+  fillEllipse(image,
+              {marker.x, marker.y, marker.a * 0.21 / 0.16, marker.b * 0.21 / 0.16, marker.angleRad},
+              255);
+  fillEllipse(image, marker, 180);
+  addNoise(image, 1.5, 11);
+  dockring::EllipseDetector detector;
+  const auto d = detector.detect(image, DetectMode::Ring);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(d.ellipses[0].aroundMarker);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, kHatch) >= 0.9);
+  // With the reach and centre offset of before (0.1 and 0.5), the marker is the answer.
+  dockring::DetectorOptions before;
+  before.hatchLook.reachShare = 0.1;
+  before.hatchLook.maxCentreOffset = 0.5;
+  dockring::EllipseDetector old(before);
+  requireMarkerAnswer(old.detect(image, DetectMode::Ring));
 }
 
 TEST_CASE("a small ring on dark ground keeps its answer", "[hatch]") {
