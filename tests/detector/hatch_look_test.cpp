@@ -48,6 +48,13 @@ void requireMarkerAnswer(const dockring::Detection& d) {
   CHECK(d.ellipses[0].ellipse.a < 0.25 * kHatch.a);
 }
 
+// The answer is the hatch, found around the marker.
+void requireHatchAnswer(const dockring::Detection& d) {
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(d.ellipses[0].aroundMarker);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, kHatch) >= 0.9);
+}
+
 cv::Mat markerInHatch() {
   cv::Mat image = blurredHatch();
   addMarker(image);
@@ -59,10 +66,7 @@ cv::Mat markerInHatch() {
 TEST_CASE("a marker inside a blurred hatch: the hatch is answered", "[hatch]") {
   const cv::Mat image = markerInHatch();
   dockring::EllipseDetector detector;
-  const auto d = detector.detect(image, DetectMode::Ring);
-  REQUIRE(d.ellipses.size() == 1);
-  CHECK(d.ellipses[0].aroundMarker);
-  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, kHatch) >= 0.9);
+  requireHatchAnswer(detector.detect(image, DetectMode::Ring));
 
   // Without the look, the marker's own dark disk is the answer.
   dockring::DetectorOptions off;
@@ -106,10 +110,7 @@ TEST_CASE("a marker off the hatch's centre: the hatch is still answered", "[hatc
   fillEllipse(image, marker, 180);
   addNoise(image, 1.5, 11);
   dockring::EllipseDetector detector;
-  const auto d = detector.detect(image, DetectMode::Ring);
-  REQUIRE(d.ellipses.size() == 1);
-  CHECK(d.ellipses[0].aroundMarker);
-  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, kHatch) >= 0.9);
+  requireHatchAnswer(detector.detect(image, DetectMode::Ring));
   // With the reach and centre offset of before (0.1 and 0.5), the marker is the answer.
   dockring::DetectorOptions before;
   before.hatchLook.reachShare = 0.1;
