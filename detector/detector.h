@@ -313,9 +313,7 @@ class EllipseDetector {
   // into `result`.
   void findThinBandRing(const cv::Mat& image, ArcOptions arcOptions, Detection* result);
   // Ring mode's answer, when it is a small ring with darkness around it, replaced by the hatch
-  // found around it (HatchLookOptions), if any.
-  // The hatch around a small first ring with darkness around it (a marker), in its place; true
-  // when one was found.
+  // found around it (HatchLookOptions), if any; true when one was found.
   bool lookForHatch(Detection* result);
   // Ring mode's look at the frame halved for a blurred ring (BlurredLookOptions), when no
   // other look found one; its ring, if taken, into `result`.
