@@ -119,6 +119,8 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"second_look", "max_texture_density", &o.secondLook.maxTextureDensity},
       {"hatch_look", "enabled", &o.hatchLook.enabled},
       {"hatch_look", "before_second_look", &o.hatchLook.beforeSecondLook},
+      {"hatch_look", "marker_signs", &o.hatchLook.markerSigns},
+      {"hatch_look", "beside_answer", &o.hatchLook.besideAnswer},
       {"hatch_look", "min_scale", &o.hatchLook.minScale},
       {"hatch_look", "max_scale", &o.hatchLook.maxScale},
       {"hatch_look", "scale_step", &o.hatchLook.scaleStep},

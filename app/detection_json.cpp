@@ -36,7 +36,8 @@ nlohmann::ordered_json ellipseToJson(const DetectedEllipse& d) {
                    : d.partnerScale > 0 ? "band_outer"
                                         : "unpaired"},
       {"second_look", d.secondLook},
-      {"around_marker", d.aroundMarker}};
+      {"around_marker", d.aroundMarker},
+      {"holds_marker", d.holdsMarker}};
   for (const auto& field : evidence.items()) j[field.key()] = field.value();
   return j;
 }

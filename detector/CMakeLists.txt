@@ -5,6 +5,7 @@ add_library(dockring_detector
   blur_correction.cpp
   concentric.cpp
   coarse_search.cpp
+  hatch_search.cpp
   detector.cpp
   edges.cpp
   ellipse_fit.cpp

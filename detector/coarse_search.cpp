@@ -71,7 +71,7 @@ bool EllipseDetector::quickRingStands(const Detection& quick, cv::Size size, int
   // signature, a concentric partner, where its face is in the frame: a round occluder over a
   // partly hidden ring is a whole ellipse, the ring not; unless it is the tracked ring's size.
   if (ring.visibleShare < 1.0) return false;
-  if (ring.partnerScale > 0 || !faceInFrame(ring.ellipse, size)) return true;
+  if (ringSigned(ring) || !faceInFrame(ring.ellipse, size)) return true;
   const double a = ring.ellipse.a * scale;
   return trackedA && a >= trackedA->first && a <= trackedA->second;
 }

@@ -17,29 +17,11 @@ using Clock = std::chrono::steady_clock;
 // Ring candidates backed along this share of the perimeter in the frame have no gap to explain.
 constexpr double kNothingToExplain = 0.95;
 
-// True when the ring's surroundings, 2.5 radii out, are darker than midway between its inside
-// and its face: a small bright-rimmed ellipse inside a hatch (a marker) rather than the ring.
-bool darkAround(const cv::Mat& gray, const Ellipse& e) {
-  const double inside = meanGreyAt(gray, e, 0.5), face = meanGreyAt(gray, e, 1.2);
-  const double around = meanGreyAt(gray, e, 2.5);
-  return around >= 0 && around < 0.5 * (inside + face);
-}
-
-// True when the two ellipses are one and the same fit.
-bool sameFit(const Ellipse& e1, const Ellipse& e2) {
-  return e1.x == e2.x && e1.y == e2.y && e1.a == e2.a && e1.b == e2.b && e1.angleRad == e2.angleRad;
-}
-
-// True when `outer` is larger than `inner` and holds its centre.
-bool encloses(const Ellipse& outer, const Ellipse& inner) {
-  return outer.a > inner.a && rayDistance(outer, Eigen::Vector2d(inner.x, inner.y)) > 0;
-}
-
 // True when the second look's ring `second` is to replace the first look's `first`.
 bool outranks(const DetectedEllipse& second, const DetectedEllipse& first,
               const SecondLookOptions& look) {
-  if (encloses(second.ellipse, first.ellipse)) return true;
-  return second.partnerScale > 0 && second.ellipse.a > look.replaceScale * first.ellipse.a;
+  if (holdsCentreOf(second.ellipse, first.ellipse)) return true;
+  return ringSigned(second) && second.ellipse.a > look.replaceScale * first.ellipse.a;
 }
 
 double msSince(Clock::time_point t0) {
@@ -183,14 +165,16 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   }
   search(image, edgeOptions, arcOptions, &result.ms, EdgePass::Detect);
   select(&result);
+  // A port beside the hatch, answered where the hatch's own edge is too faint: its marker shows.
+  const bool hatchBeside = mode == DetectMode::Ring && lookForHatchBesideAnswer(&result);
 
   const SecondLookOptions& look = options_.secondLook;
   const double shortSide = std::min(image.cols, image.rows);
   // A small first-look ring is looked past when darkness lies around it, or a far larger
   // ellipse came close to passing.
-  const bool small = !result.ellipses.empty() &&
+  const bool small = !hatchBeside && !result.ellipses.empty() &&
                      result.ellipses[0].ellipse.a < look.smallRingShare * shortSide &&
-                     (darkAround(edges_.gray, result.ellipses[0].ellipse) ||
+                     (darkAroundRing(edges_.gray, result.ellipses[0].ellipse) ||
                       largestNearMiss_ > look.replaceScale * result.ellipses[0].ellipse.a);
   firstLookInDoubt_ = mode == DetectMode::Ring && (result.ellipses.empty() || small);
   // A marker's hatch is looked for around it first: found, the second look is spared (its ring
@@ -219,7 +203,7 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
       search(image, faint, arcOptions, &result.ms, EdgePass::Rethreshold);
       select(&result);
       for (auto& e : result.ellipses) e.secondLook = true;
-      if (look.requirePartner && !result.ellipses.empty() && result.ellipses[0].partnerScale <= 0 &&
+      if (look.requirePartner && !result.ellipses.empty() && !ringSigned(result.ellipses[0]) &&
           faceInFrame(result.ellipses[0].ellipse, image.size())) {
         result.ellipses.clear();
       }
@@ -231,8 +215,8 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
     }
   }
   // Looked for again unless around the very ring it was not found around (the grey is the same).
-  if (mode == DetectMode::Ring && !result.ellipses.empty() && !hatchFirst &&
-      !(hatchTried && sameFit(result.ellipses[0].ellipse, tried))) {
+  if (mode == DetectMode::Ring && !result.ellipses.empty() && !hatchFirst && !hatchBeside &&
+      !(hatchTried && identicalEllipses(result.ellipses[0].ellipse, tried))) {
     lookForHatch(&result);
   }
   if (mode == DetectMode::Ring && result.ellipses.empty() && options_.thinBand.enabled) {
@@ -292,32 +276,6 @@ void EllipseDetector::findThinBandRing(const cv::Mat& image, ArcOptions arcOptio
     break;
   }
   result->ms.validate += msSince(t);
-}
-
-bool EllipseDetector::lookForHatch(Detection* result) {
-  const DetectedEllipse& marker = result->ellipses[0];
-  const double shortSide = std::min(edges_.gray.cols, edges_.gray.rows);
-  // The second look's own test of a small ring that may be a marker (SecondLookOptions).
-  if (!options_.hatchLook.enabled ||
-      marker.ellipse.a >= options_.secondLook.smallRingShare * shortSide ||
-      !darkAround(edges_.gray, marker.ellipse)) {
-    return false;
-  }
-  bool found = false;
-  const auto t = Clock::now();
-  DetectedEllipse hatch;
-  if (findHatchAround(edges_.gray, marker.ellipse, options_.hatchLook, options_.fit, validation_,
-                      &hatchProfile_, &hatch)) {
-    hatch.secondLook = marker.secondLook;
-    hatch.aroundMarker = true;
-    result->ellipses.assign(1, hatch);
-    // What is drawn: the hatch's points along the normals, as four quarter arcs.
-    arcs_.points = hatchProfile_.arcs.points;
-    arcs_.arcs = hatchProfile_.arcs.arcs;
-    found = true;
-  }
-  result->ms.validate += msSince(t);
-  return found;
 }
 
 void EllipseDetector::search(const cv::Mat& image, const EdgeOptions& edgeOptions,
@@ -395,6 +353,7 @@ void EllipseDetector::select(Detection* result) {
         c.partnerScale = concentricPartner(edges_, c.ellipse, c.polarity, validation_,
                                            options_.concentric, &partnerScratch_);
       }
+      markMarkerHolders();
     }
     int ring = chooseRing(candidates_, options_.selection);
     while (ring >= 0 && isLoneDisk(edges_.gray, candidates_[ring], options_.loneDisk)) {

@@ -289,6 +289,9 @@ class EllipseDetector {
               StageTimes* ms, EdgePass pass);
   // The ring or all ellipses of the distinct candidates into `result`.
   void select(Detection* result);
+  // Ring mode: candidates without a partner that hold a marker among the others (holdsMarker),
+  // marked so (HatchLookOptions::markerSigns).
+  void markMarkerHolders();
   // The support tests of a fitted group into `c`; true when it is supported: along the whole
   // perimeter (all mode), or on the part in view with its gaps explained (ring mode).
   // The least b / a of a fit in the detect() in progress (FitOptions).
@@ -315,6 +318,17 @@ class EllipseDetector {
   // Ring mode's answer, when it is a small ring with darkness around it, replaced by the hatch
   // found around it (HatchLookOptions), if any; true when one was found.
   bool lookForHatch(Detection* result);
+  // Ring mode's answer replaced by the hatch found around another of the look's candidates, a
+  // marker the answer does not hold, when that hatch is larger than the answer
+  // (HatchLookOptions::besideAnswer); true when one was.
+  bool lookForHatchBesideAnswer(Detection* result);
+  // The hatch around `marker` when it is a small ring with darkness around it (the hatch
+  // look's test) and findHatchAround finds one.
+  bool hatchAround(const DetectedEllipse& marker, DetectedEllipse* hatch);
+  // `hatch`, just found by hatchAround, as the answer, its points as the arcs drawn.
+  void answerHatch(const DetectedEllipse& hatch, Detection* result);
+  // Whether `e` is under SecondLookOptions::smallRingShare of the frame's short side.
+  bool smallRing(const Ellipse& e) const;
   // Ring mode's look at the frame halved for a blurred ring (BlurredLookOptions), when no
   // other look found one; its ring, if taken, into `result`.
   void findBlurredRing(const cv::Mat& image, Detection* result);

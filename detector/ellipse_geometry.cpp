@@ -207,4 +207,12 @@ double ellipseIoU(const Ellipse& e1, const Ellipse& e2, int vertices, PolygonScr
   return inter / (area1 + area2 - inter);
 }
 
+bool identicalEllipses(const Ellipse& e1, const Ellipse& e2) {
+  return e1.x == e2.x && e1.y == e2.y && e1.a == e2.a && e1.b == e2.b && e1.angleRad == e2.angleRad;
+}
+
+bool holdsCentreOf(const Ellipse& outer, const Ellipse& inner) {
+  return outer.a > inner.a && rayDistance(outer, Eigen::Vector2d(inner.x, inner.y)) > 0;
+}
+
 }  // namespace dockring

@@ -54,6 +54,12 @@ bool conicToEllipse(const Conic& conic, Ellipse* out);
 // (the paper's eq. 10): positive inside, negative outside.
 double rayDistance(const Ellipse& e, const Eigen::Vector2d& p);
 
+// True when the two ellipses are one and the same fit (every parameter equal).
+bool identicalEllipses(const Ellipse& e1, const Ellipse& e2);
+
+// True when `outer` is larger than `inner` (semi-major axes) and holds its centre.
+bool holdsCentreOf(const Ellipse& outer, const Ellipse& inner);
+
 // An ellipse with its trigonometry done once, for many point queries in a row.
 struct EllipseFrame {
   explicit EllipseFrame(const Ellipse& e);

@@ -64,4 +64,20 @@ bool findHatchAround(const cv::Mat& gray, const Ellipse& marker, const HatchLook
   return true;
 }
 
+bool darkAroundRing(const cv::Mat& gray, const Ellipse& e) {
+  const double inside = meanGreyAt(gray, e, 0.5), face = meanGreyAt(gray, e, 1.2);
+  const double around = meanGreyAt(gray, e, 2.5);
+  return around >= 0 && around < 0.5 * (inside + face);
+}
+
+bool holdsMarker(const cv::Mat& gray, const Ellipse& hatch, const DetectedEllipse& marker,
+                 const HatchLookOptions& options) {
+  const Ellipse& m = marker.ellipse;
+  if (marker.polarity != Polarity::DarkInside || marker.partnerScale <= 1) return false;
+  if (hatch.a < options.minScale * m.a || hatch.a > options.maxScale * m.a) return false;
+  if (std::hypot(hatch.x - m.x, hatch.y - m.y) > options.maxCentreOffset * m.a) return false;
+  const double around = medianGreyAt(gray, m, 2.5), inside = medianGreyAt(gray, hatch, 0.8);
+  return around >= 0 && inside >= 0 && std::abs(inside - around) <= options.maxInsideDifference;
+}
+
 }  // namespace dockring

@@ -27,6 +27,15 @@ struct HatchLookOptions {
   // it, on whichever ring the looks left (the order before 2026-12-25; the same answers on the
   // hard yardstick and the bench's sequences, measured in docs/large-frames.md).
   bool beforeSecondLook = true;
+  // A candidate with no concentric partner of its own that holds a marker (holdsMarker) shows
+  // the ring's signature as a partnered one does (selection.h's ringSigned): a hatch whose face
+  // is as grey as the body around it. False: only a partner signs (before 2026-12-25).
+  bool markerSigns = true;
+  // When another of the first look's candidates is a marker outside its answer (a port beside
+  // a hatch too blurred for the edge map, say), the hatch is looked for around that marker too,
+  // and answered when it is larger than the answer. False: only around the answer (before
+  // 2026-12-25). The quick look at half scale has no hatch look: a ring it answers stands.
+  bool besideAnswer = true;
   // The hatch is looked for at this many times the marker's size, and up to maxScale, each
   // scale scaleStep times the last...
   double minScale = 2.0;
@@ -58,5 +67,18 @@ struct HatchLookOptions {
 bool findHatchAround(const cv::Mat& gray, const Ellipse& marker, const HatchLookOptions& options,
                      const FitOptions& fit, const ValidationOptions& validation,
                      ProfileScratch* scratch, DetectedEllipse* out);
+
+// True when the surroundings of `e` in 8-bit `gray`, 2.5 radii out, are darker than midway
+// between its inside (0.5) and its face (1.2): a small bright-rimmed ellipse inside a hatch (a
+// marker) rather than the ring.
+bool darkAroundRing(const cv::Mat& gray, const Ellipse& e);
+
+// True when `marker`, a candidate found with `hatch` in 8-bit `gray`, is a marker at the
+// hatch's middle: dark inside with a concentric partner (its bright rim), minScale to maxScale
+// times smaller than the hatch, within maxCentreOffset of its semi-major axis of the hatch's
+// centre, and the hatch's inside as grey as the marker's surroundings. The hatch look's test,
+// run the other way: a hatch whose face's outer edge is too faint for a partner of its own.
+bool holdsMarker(const cv::Mat& gray, const Ellipse& hatch, const DetectedEllipse& marker,
+                 const HatchLookOptions& options);
 
 }  // namespace dockring

@@ -46,7 +46,7 @@ double surroundUnevenness(const cv::Mat& gray, const Ellipse& e, double scale) {
 }
 
 bool isLoneDisk(const cv::Mat& gray, const DetectedEllipse& c, const LoneDiskOptions& options) {
-  if (!options.enabled || c.partnerScale > 0 || c.visibleShare < options.minVisibleShare) {
+  if (!options.enabled || ringSigned(c) || c.visibleShare < options.minVisibleShare) {
     return false;
   }
   return surroundUnevenness(gray, c.ellipse, options.scale) > options.maxUnevenness;

@@ -83,17 +83,17 @@ int chooseRing(const std::vector<DetectedEllipse>& candidates, const SelectionOp
   for (const auto& c : candidates) {
     if (ringEligible(c, options)) bestQuality = std::max(bestQuality, c.quality);
   }
-  // The ring's signature outranks a lone ellipse: a candidate with a concentric partner stays in
-  // the running whatever its quality (partly hidden, it scores lower than a complete circle)
-  // and its size counts partnerBonus more.
+  // The ring's signature outranks a lone ellipse: a candidate with a concentric partner (or a
+  // marker) stays in the running whatever its quality (partly hidden, it scores lower than a
+  // complete circle) and its size counts partnerBonus more.
   auto rank = [&](const DetectedEllipse& c) {
-    return c.ellipse.a * c.ellipse.b * (c.partnerScale > 0 ? 1.0 + options.partnerBonus : 1.0);
+    return c.ellipse.a * c.ellipse.b * (ringSigned(c) ? 1.0 + options.partnerBonus : 1.0);
   };
   int chosen = -1;
   for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
     const auto& c = candidates[i];
     if (!ringEligible(c, options)) continue;
-    if (c.partnerScale <= 0 && c.quality < bestQuality - options.ringQualityMargin) continue;
+    if (!ringSigned(c) && c.quality < bestQuality - options.ringQualityMargin) continue;
     if (chosen < 0 || rank(c) > rank(candidates[chosen])) chosen = i;
   }
   return chosen;

@@ -45,6 +45,7 @@ struct DetectedEllipse {
   double visibleShare = 1.0;  // share of the perimeter in view (below 1: partly hidden)
   bool secondLook = false;    // found by the low-contrast second look
   bool aroundMarker = false;  // ring mode: the hatch found around a smaller ring (hatch_look.h)
+  bool holdsMarker = false;   // ring mode: unpartnered, a marker at its middle (hatch_look.h)
   bool passedOver = false;    // ring mode: a lone disk over the ring, never chosen (lone_disk.h)
   std::array<int, 4> arcs = {-1, -1, -1, -1};  // indices into the frame's ArcSet
   int arcCount = 0;
@@ -71,9 +72,14 @@ void keepDistinct(const SelectionOptions& options, std::vector<DetectedEllipse>*
 // smaller than minRingSemiAxis, and not passed over as a lone disk.
 bool ringEligible(const DetectedEllipse& c, const SelectionOptions& options);
 
+// True when `c` shows the ring's signature: a concentric partner, or a marker at its middle.
+inline bool ringSigned(const DetectedEllipse& c) {
+  return c.partnerScale > 0 || c.holdsMarker;
+}
+
 // Index of the docking ring among distinct candidates, or -1: of the eligible ones within
-// ringQualityMargin of the best quality, or with a concentric partner, the largest (partnered
-// ones by partnerBonus larger).
+// ringQualityMargin of the best quality, or with the ring's signature (ringSigned), the largest
+// (signed ones by partnerBonus larger).
 int chooseRing(const std::vector<DetectedEllipse>& candidates, const SelectionOptions& options);
 
 }  // namespace dockring

@@ -63,12 +63,17 @@ TEST_CASE("blurred_look is set from the config, and its bad values are named") {
             .find("blurred_look.min_short_side") != std::string::npos);
 }
 
-TEST_CASE("the hatch look's order is set from the config") {
+TEST_CASE("the hatch look's order and the marker's signature are set from the config") {
   dockring::DetectorOptions o;
   REQUIRE(o.hatchLook.beforeSecondLook);
-  REQUIRE(dockring::applyConfig({{"hatch_look", {{"before_second_look", false}}}}, &o).empty());
+  REQUIRE(o.hatchLook.markerSigns);
+  REQUIRE(dockring::applyConfig(
+              {{"hatch_look", {{"before_second_look", false}, {"marker_signs", false}}}}, &o)
+              .empty());
   CHECK_FALSE(o.hatchLook.beforeSecondLook);
+  CHECK_FALSE(o.hatchLook.markerSigns);
   CHECK(dockring::optionsToJson(o)["hatch_look"]["before_second_look"] == false);
+  CHECK(dockring::optionsToJson(o)["hatch_look"]["marker_signs"] == false);
 }
 
 TEST_CASE("the second look's texture blocks are set from the config, and bad values named") {

@@ -159,3 +159,109 @@ TEST_CASE("hatch look options are checked", "[hatch]") {
   o.profile.minSupport = 2;
   CHECK_FALSE(o.Check().empty());
 }
+
+namespace {
+
+// A hatch (grey 40) straight on a body of 150, its face as grey as the body so that no partner
+// of its own shows, with a bright-rimmed marker at its middle; beside it a smaller port whose
+// bright rim is its partner. The hatch's area is under twice the port's: without the marker's
+// signature the partnered port outranks it.
+const Ellipse kBareHatch{430.0, 260.0, 120.0, 100.0, 0.3};
+const Ellipse kPort{140.0, 150.0, 85.0, 75.0, -0.2};
+
+cv::Mat hatchBesidePort() {
+  cv::Mat image(480, 640, CV_8UC1, cv::Scalar(150));
+  fillEllipse(image, scaled(kPort, 1.25), 220);
+  fillEllipse(image, kPort, 40);
+  fillEllipse(image, kBareHatch, 40);
+  fillEllipse(image, scaled(kBareHatch, 0.21), 255);
+  fillEllipse(image, scaled(kBareHatch, 0.16), 40);
+  addNoise(image, 1.5, 7);
+  return image;
+}
+
+dockring::DetectedEllipse partneredMarker(const Ellipse& e) {
+  dockring::DetectedEllipse m;
+  m.ellipse = e;
+  m.partnerScale = 1.3;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("a hatch with a marker at its middle outranks a partnered port beside it", "[hatch]") {
+  const cv::Mat image = hatchBesidePort();
+  dockring::EllipseDetector detector;
+  const auto d = detector.detect(image, DetectMode::Ring);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, kBareHatch) >= 0.9);
+  CHECK(d.ellipses[0].holdsMarker);
+  CHECK(d.ellipses[0].partnerScale == 0);
+
+  // Only a partner signs: the port is the answer.
+  dockring::DetectorOptions off;
+  off.hatchLook.markerSigns = false;
+  dockring::EllipseDetector partnerOnly(off);
+  const auto p = partnerOnly.detect(image, DetectMode::Ring);
+  REQUIRE(p.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(p.ellipses[0].ellipse, kPort) >= 0.9);
+}
+
+TEST_CASE("holdsMarker: a partnered dark-inside ring at the hatch's middle, as grey around",
+          "[hatch]") {
+  const cv::Mat image = hatchBesidePort();
+  const dockring::HatchLookOptions o;
+  const Ellipse marker = scaled(kBareHatch, 0.16);
+  CHECK(dockring::holdsMarker(image, kBareHatch, partneredMarker(marker), o));
+
+  dockring::DetectedEllipse unpartnered = partneredMarker(marker);
+  unpartnered.partnerScale = 0;
+  CHECK_FALSE(dockring::holdsMarker(image, kBareHatch, unpartnered, o));
+  dockring::DetectedEllipse bright = partneredMarker(marker);
+  bright.polarity = dockring::Polarity::BrightInside;
+  CHECK_FALSE(dockring::holdsMarker(image, kBareHatch, bright, o));
+
+  // Off the middle by more than maxCentreOffset of its semi-major axis.
+  Ellipse off = marker;
+  off.x += 0.8 * marker.a;
+  CHECK_FALSE(dockring::holdsMarker(image, kBareHatch, partneredMarker(off), o));
+  // Too large a share of the hatch to be its marker (under minScale times smaller).
+  CHECK_FALSE(
+      dockring::holdsMarker(image, kBareHatch, partneredMarker(scaled(kBareHatch, 0.6)), o));
+  // A small ring on the body, not the hatch's inside, with the hatch drawn around it: the
+  // port's middle holds the port's own grey, but the ellipse taken as its hatch reaches the
+  // body (150) around it, far from the port's inside (40).
+  CHECK_FALSE(
+      dockring::holdsMarker(image, scaled(kPort, 2.5), partneredMarker(scaled(kPort, 0.2)), o));
+}
+
+TEST_CASE("a marker beside a partnered port: the hatch around the marker is answered", "[hatch]") {
+  // The blurred hatch with its marker, and a sharp port with a bright rim to its left, larger
+  // than the marker and too large a share of the frame for the second look. The frame is under
+  // the quick look's size: the direct path alone.
+  cv::Mat image(360, 400, CV_8UC1, cv::Scalar(120));
+  const Ellipse port{58.0, 70.0, 45.0, 40.0, 0.0};
+  fillEllipse(image, scaled(port, 1.25), 230);
+  fillEllipse(image, port, 30);
+  const Ellipse hatch{260.0, 200.0, 70.0, 48.0, 0.4};
+  fillEllipse(image, scaled(hatch, 1.3), 200);
+  fillEllipse(image, hatch, 180);
+  cv::GaussianBlur(image, image, cv::Size(), 2.5);
+  fillEllipse(image, scaled(hatch, 0.21), 255);
+  fillEllipse(image, scaled(hatch, 0.16), 180);
+  addNoise(image, 1.5, 13);
+
+  dockring::EllipseDetector detector;
+  const auto d = detector.detect(image, DetectMode::Ring);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(d.ellipses[0].aroundMarker);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, hatch) >= 0.9);
+
+  dockring::DetectorOptions off;
+  off.hatchLook.besideAnswer = false;
+  dockring::EllipseDetector aroundAnswerOnly(off);
+  const auto p = aroundAnswerOnly.detect(image, DetectMode::Ring);
+  REQUIRE(p.ellipses.size() == 1);
+  CHECK_FALSE(p.ellipses[0].aroundMarker);
+  CHECK(dockring::ellipseIoU(p.ellipses[0].ellipse, port) >= 0.9);
+}
