@@ -177,7 +177,12 @@ TEST_CASE("a dark disk over the ring's edge is passed over for the ring", "[hard
   CHECK(ringIoU(s) >= 0.8);
   dockring::DetectorOptions off;
   off.loneDisk.enabled = false;
+  // The ring's marker, beside the disk, would also bring the ring back through the hatch look
+  // around it: off too, so that the disk is answered without the lone-disk test.
+  off.hatchLook.besideAnswer = false;
   CHECK(ringIoU(s, nullptr, off) < 0.5);
+  off.loneDisk.enabled = true;
+  CHECK(ringIoU(s, nullptr, off) >= 0.8);
 }
 
 TEST_CASE("a dark disk hiding most of the ring is not answered as the ring", "[hard]") {
