@@ -45,9 +45,10 @@ struct HatchLookOptions {
   // (half a step, so that the scales leave no gap between them, and the centre offset below).
   double reachShare = 0.15;
   // The hatch's centre lies within this share of the marker's semi-major axis of the marker's:
-  // seen obliquely, a marker off the hatch's plane lies off its centre (0.59 at the bench
-  // approach's end; 0.5 and 0.1 above before 2026-12-25).
-  double maxCentreOffset = 0.65;
+  // under perspective the images of concentric circles are not concentric, the larger one's
+  // centre moved further from the image of the circles' centre (0.59 at the bench approach's
+  // end, 0.75 at the seed-2 approach's end at 480x360; 0.5, then 0.65 before 2026-12-25).
+  double maxCentreOffset = 1.0;
   // The median grey just outside the hatch (1.15 of it) exceeds that just inside (0.8) by this
   // many grey levels at least...
   double minStep = 6.0;

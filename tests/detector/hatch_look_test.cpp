@@ -96,19 +96,25 @@ TEST_CASE("the hatch look before the second look spares it, with the same answer
   CHECK(cv::countNonZero(last.edges().edges) > firstEdges);
 }
 
-TEST_CASE("a marker off the hatch's centre: the hatch is still answered", "[hatch]") {
-  // Seen obliquely, a marker standing off the hatch's plane lies off its centre: here by 0.6 of
-  // the marker's semi-major axis (the bench's approach shows 0.59 at its end).
+// The blurred hatch with its marker moved along the hatch's axis by `share` of the marker's
+// semi-major axis: under perspective the images of concentric circles part.
+cv::Mat markerOffCentre(double share) {
   cv::Mat image = blurredHatch();
   const double markerA = 0.16 * kHatch.a;
   Ellipse marker = scaled(kHatch, 0.16);
-  marker.x += 0.6 * markerA * std::cos(kHatch.angleRad);
-  marker.y += 0.6 * markerA * std::sin(kHatch.angleRad);
+  marker.x += share * markerA * std::cos(kHatch.angleRad);
+  marker.y += share * markerA * std::sin(kHatch.angleRad);
   fillEllipse(image,
               {marker.x, marker.y, marker.a * 0.21 / 0.16, marker.b * 0.21 / 0.16, marker.angleRad},
               255);
   fillEllipse(image, marker, 180);
   addNoise(image, 1.5, 11);
+  return image;
+}
+
+TEST_CASE("a marker off the hatch's centre: the hatch is still answered", "[hatch]") {
+  // 0.6 of the marker's semi-major axis (the bench's approach shows 0.59 at its end).
+  const cv::Mat image = markerOffCentre(0.6);
   dockring::EllipseDetector detector;
   requireHatchAnswer(detector.detect(image, DetectMode::Ring));
   // With the reach and centre offset of before (0.1 and 0.5), the marker is the answer.
@@ -117,6 +123,14 @@ TEST_CASE("a marker off the hatch's centre: the hatch is still answered", "[hatc
   before.hatchLook.maxCentreOffset = 0.5;
   dockring::EllipseDetector old(before);
   requireMarkerAnswer(old.detect(image, DetectMode::Ring));
+
+  // 0.9 of it (the seed-2 approach shows 0.75 at its end at 480x360): over the offset of before.
+  const cv::Mat further = markerOffCentre(0.9);
+  requireHatchAnswer(detector.detect(further, DetectMode::Ring));
+  before = {};
+  before.hatchLook.maxCentreOffset = 0.65;
+  dockring::EllipseDetector narrower(before);
+  requireMarkerAnswer(narrower.detect(further, DetectMode::Ring));
 }
 
 TEST_CASE("a small ring on dark ground keeps its answer", "[hatch]") {
@@ -223,7 +237,7 @@ TEST_CASE("holdsMarker: a partnered dark-inside ring at the hatch's middle, as g
 
   // Off the middle by more than maxCentreOffset of its semi-major axis.
   Ellipse off = marker;
-  off.x += 0.8 * marker.a;
+  off.x += 1.2 * marker.a;
   CHECK_FALSE(dockring::holdsMarker(image, kBareHatch, partneredMarker(off), o));
   // Too large a share of the hatch to be its marker (under minScale times smaller).
   CHECK_FALSE(
