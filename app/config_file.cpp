@@ -94,6 +94,7 @@ std::vector<Field> fieldsOf(DetectorOptions& o) {
       {"coarse", "full_resolution_fallback", &o.coarse.fullResolutionFallback},
       {"coarse", "quick_look_pixels", &o.coarse.quickLookPixels},
       {"coarse", "quick_look_min_support", &o.coarse.quickLookMinSupport},
+      {"coarse", "quick_look_needs_signature", &o.coarse.quickLookNeedsSignature},
       {"coarse", "tracked_quick_min_semi_axis", &o.coarse.trackedQuickMinSemiAxis},
       {"faint_side", "enabled", &o.faintSide.enabled},
       {"faint_side", "min_edge_support", &o.faintSide.minEdgeSupport},

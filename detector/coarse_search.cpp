@@ -67,11 +67,14 @@ bool EllipseDetector::quickRingStands(const Detection& quick, cv::Size size, int
   if (quick.ellipses.empty() || quickDetector_->firstLookInDoubt()) return false;
   const DetectedEllipse& ring = quick.ellipses[0];
   // Only a ring in full view: at the reduced scale an occluder's edges beside a gap blur into
-  // one another, and a gap's explanation is the direct path's to judge. And only the ring's
-  // signature, a concentric partner, where its face is in the frame: a round occluder over a
-  // partly hidden ring is a whole ellipse, the ring not; unless it is the tracked ring's size.
+  // one another, and a gap's explanation is the direct path's to judge. Where asked, only the
+  // ring's signature where its face is in the frame, unless it is the tracked ring's size
+  // (CoarseOptions::quickLookNeedsSignature).
   if (ring.visibleShare < 1.0) return false;
-  if (ringSigned(ring) || !faceInFrame(ring.ellipse, size)) return true;
+  if (!options_.coarse.quickLookNeedsSignature || ringSigned(ring) ||
+      !faceInFrame(ring.ellipse, size)) {
+    return true;
+  }
   const double a = ring.ellipse.a * scale;
   return trackedA && a >= trackedA->first && a <= trackedA->second;
 }

@@ -168,6 +168,12 @@ struct CoarseOptions {
   // ...and only when its refit at full resolution is backed along this share of its normals:
   // an ellipse the reduced scale made of a ring and a round occluder over it is not.
   double quickLookMinSupport = 0.9;
+  // The quick look's ring stands only with the ring's signature (ringSigned) where its face is
+  // in the frame, or at the tracked ring's size: a round occluder over a partly hidden ring is a
+  // whole ellipse. False (since 2026-12-25): any ring in full view stands, the lone-disk test
+  // having passed over such occluders; a hatch whose face is as grey as the body around it,
+  // clean at half scale, then stands where at full resolution a blur hides it.
+  bool quickLookNeedsSignature = false;
   // A tracker's quick look (detectQuick with a size range) runs at the coarsest further halving
   // that keeps the smallest ring of the range this many pixels in semi-major axis, each block
   // read by its central pixels (sampleToGray): at 5 MP a track of semi-major axis 300 px or

@@ -87,3 +87,11 @@ TEST_CASE("the second look's texture blocks are set from the config, and bad val
   CHECK(dockring::applyConfig({{"second_look", {{"max_texture_density", 0.0}}}}, &o)
             .find("second_look.max_texture_density") != std::string::npos);
 }
+
+TEST_CASE("whether the quick look's ring needs a signature is set from the config") {
+  dockring::DetectorOptions o;
+  REQUIRE_FALSE(o.coarse.quickLookNeedsSignature);
+  REQUIRE(dockring::applyConfig({{"coarse", {{"quick_look_needs_signature", true}}}}, &o).empty());
+  CHECK(o.coarse.quickLookNeedsSignature);
+  CHECK(dockring::optionsToJson(o)["coarse"]["quick_look_needs_signature"] == true);
+}

@@ -271,4 +271,35 @@ TEST_CASE("blurred_look is off by default and its options are checked", "[coarse
   CHECK(d.Check().find("blurred_look") != std::string::npos);
 }
 
+TEST_CASE(
+    "a blurred hatch without a partner beside a sharp partnered port: the quick look's "
+    "hatch stands",
+    "[coarse]") {
+  // The hatch straight on a body of its face's grey (no partner), its edge blurred beyond the
+  // first look's thresholds at full resolution but not at half scale; the port drawn sharp
+  // after the blur, its bright lip its partner.
+  cv::Mat frame(480, 640, CV_8UC1, cv::Scalar(150));
+  const Ellipse hatch{400.0, 260.0, 110.0, 90.0, 0.3};
+  test::fillEllipse(frame, hatch, 60);
+  cv::GaussianBlur(frame, frame, cv::Size(), 2.5);
+  const Ellipse port{110.0, 110.0, 34.0, 30.0, 0.0};
+  test::fillEllipse(frame, {port.x, port.y, 1.25 * port.a, 1.25 * port.b, 0.0}, 230);
+  test::fillEllipse(frame, port, 30);
+  test::addNoise(frame, 1.5, 17);
+
+  EllipseDetector detector;
+  const Detection d = detector.detect(frame, DetectMode::Ring);
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(detector.lastReduction() == 2);
+  CHECK(ellipseIoU(d.ellipses[0].ellipse, hatch) >= 0.9);
+
+  // Where the quick look's ring needs a signature, the direct path answers the port.
+  DetectorOptions o;
+  o.coarse.quickLookNeedsSignature = true;
+  EllipseDetector signedOnly(o);
+  const Detection p = signedOnly.detect(frame, DetectMode::Ring);
+  REQUIRE(p.ellipses.size() == 1);
+  CHECK(ellipseIoU(p.ellipses[0].ellipse, port) >= 0.9);
+}
+
 }  // namespace dockring

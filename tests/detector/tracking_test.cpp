@@ -107,7 +107,8 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "a jolted ring without a concentric partner is taken by the quick look at the track's size") {
+    "a ring without a concentric partner is taken by the quick look (at the track's size "
+    "where a signature is asked)") {
   // A dark hatch straight on a face as bright as its surroundings: no outer edge, no partner
   // (as a face whose dark side is the body's grey).
   auto unpaired = [](const Ellipse& inner) {
@@ -118,8 +119,18 @@ TEST_CASE(
   };
   const Ellipse thrown{310, 265, 70, 56, 0.3};
   const cv::Mat frame = unpaired(thrown);
-  dockring::EllipseDetector detector;
   dockring::Detection d;
+  // By default a ring in full view stands without a signature (the lone-disk test passed).
+  dockring::EllipseDetector anyRing;
+  REQUIRE(anyRing.detect(frame, dockring::DetectMode::Ring).ellipses.size() == 1);
+  CHECK(anyRing.detectQuick(frame, &d));
+  REQUIRE(d.ellipses.size() == 1);
+  CHECK(dockring::ellipseIoU(d.ellipses[0].ellipse, thrown) > 0.95);
+  CHECK(anyRing.detectQuick(frame, &d, std::make_pair(30.0, 50.0)));
+
+  dockring::DetectorOptions signedOnly;
+  signedOnly.coarse.quickLookNeedsSignature = true;
+  dockring::EllipseDetector detector(signedOnly);
   REQUIRE(detector.detect(frame, dockring::DetectMode::Ring).ellipses.size() == 1);
   CHECK_FALSE(detector.detectQuick(frame, &d));  // a whole ellipse alone: maybe an occluder
   CHECK(detector.detectQuick(frame, &d, std::make_pair(60.0, 80.0)));
