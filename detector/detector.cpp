@@ -169,11 +169,10 @@ void EllipseDetector::detect(const cv::Mat& image, DetectMode mode, Detection* o
   const bool hatchBeside = mode == DetectMode::Ring && lookForHatchBesideAnswer(&result);
 
   const SecondLookOptions& look = options_.secondLook;
-  const double shortSide = std::min(image.cols, image.rows);
   // A small first-look ring is looked past when darkness lies around it, or a far larger
   // ellipse came close to passing.
   const bool small = !hatchBeside && !result.ellipses.empty() &&
-                     result.ellipses[0].ellipse.a < look.smallRingShare * shortSide &&
+                     smallRing(result.ellipses[0].ellipse) &&
                      (darkAroundRing(edges_.gray, result.ellipses[0].ellipse) ||
                       largestNearMiss_ > look.replaceScale * result.ellipses[0].ellipse.a);
   firstLookInDoubt_ = mode == DetectMode::Ring && (result.ellipses.empty() || small);
